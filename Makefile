@@ -1,0 +1,109 @@
+# flange: curving of railway wheelsets and trucks, with an embedded Lua 5.4.
+# Plain make: `make`, `make demo`, `make check`, `make bench`, `make install`.
+
+PREFIX     ?= /usr/local
+BINDIR     ?= $(PREFIX)/bin
+DATADIR    ?= $(PREFIX)/share/flange
+MANDIR     ?= $(PREFIX)/share/man
+DESTDIR    ?=
+PKG_CONFIG ?= pkg-config
+CFLAGS     ?= -O2 -g
+LDFLAGS    ?=
+BUILD      ?= build
+
+PKGS       := lua5.4 gsl
+DEP_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
+DEP_LIBS   := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null) \
+              $(shell $(PKG_CONFIG) --libs readline 2>/dev/null || echo -lreadline)
+CMOCKA_CFLAGS := $(shell $(PKG_CONFIG) --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
+
+# The project's flags come after the user's CFLAGS so they cannot be dropped.
+WARN       := -std=c11 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wno-unused-parameter
+ALL_CFLAGS  = $(CFLAGS) $(WARN) -D_DEFAULT_SOURCE -DFLANGE_DATADIR='"$(DATADIR)"' \
+              -Isrc -I$(BUILD) $(DEP_CFLAGS)
+
+LIB_SRC   := $(sort $(wildcard src/*.c src/model/*.c src/solve/*.c src/lua/*.c))
+LIB_SRC   := $(filter-out src/main.c,$(LIB_SRC))
+LIB_OBJ   := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/embedded.o
+LUA_FILES := $(sort $(shell find lua -name '*.lua' 2>/dev/null))
+TEST_SRC  := $(sort $(wildcard tests/test_*.c))
+TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+BENCH_SRC := $(sort $(wildcard bench/*.c))
+BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
+FLANGE    := $(BUILD)/flange
+
+.PHONY: all setup demo check test bench install uninstall clean man-check
+.DELETE_ON_ERROR:
+
+all: $(FLANGE) flange
+
+flange: $(FLANGE)
+	@if [ "$(BUILD)" = build ]; then cp $(FLANGE) flange; fi
+
+$(FLANGE): $(BUILD)/obj/main.o $(BUILD)/libflange.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(DEP_LIBS) -lm
+
+$(BUILD)/libflange.a: $(LIB_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/obj/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c -o $@ $<
+
+$(BUILD)/obj/embedded.o: $(BUILD)/embedded.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/embedded.c: $(BUILD)/bin2c $(LUA_FILES)
+	$(BUILD)/bin2c $@ $(LUA_FILES)
+
+$(BUILD)/bin2c: src/tools/bin2c.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(WARN) -o $@ $<
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libflange.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(CMOCKA_CFLAGS) -Itests -o $@ $< $(BUILD)/libflange.a \
+	    $(LDFLAGS) $(CMOCKA_LIBS) $(DEP_LIBS) -lm
+
+$(BUILD)/bench/%: bench/%.c $(BUILD)/libflange.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -Ibench -o $@ $< $(BUILD)/libflange.a $(LDFLAGS) $(DEP_LIBS) -lm
+
+-include $(LIB_OBJ:.o=.d) $(BUILD)/obj/main.d
+
+# Installs missing Debian packages as root, otherwise says what to run.
+setup:
+	@sh .ci/setup
+
+demo: setup
+	@$(MAKE) --no-print-directory all
+	./flange examples/curve-entry.lua
+
+# Every suite: cmocka, Lua API tests, shell tests; one summary line at the end.
+check: setup
+	@$(MAKE) --no-print-directory all tests
+	@FLANGE=$(FLANGE) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN)
+
+tests: $(TEST_BIN)
+
+bench: $(FLANGE) $(BENCH_BIN)
+	@FLANGE=$(FLANGE) BUILD=$(BUILD) sh bench/run.sh $(BENCH_BIN)
+
+install: $(FLANGE)
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/data $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man7
+	install -m 755 $(FLANGE) $(DESTDIR)$(BINDIR)/flange
+	if ls data/* >/dev/null 2>&1; then cp -R data/. $(DESTDIR)$(DATADIR)/data/; fi
+	for m in man/*.1; do [ -f "$$m" ] && install -m 644 "$$m" $(DESTDIR)$(MANDIR)/man1/; done; true
+	for m in man/*.7; do [ -f "$$m" ] && install -m 644 "$$m" $(DESTDIR)$(MANDIR)/man7/; done; true
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/flange
+	rm -rf $(DESTDIR)$(DATADIR)
+	for m in man/*.1; do rm -f $(DESTDIR)$(MANDIR)/man1/$$(basename $$m); done
+	for m in man/*.7; do rm -f $(DESTDIR)$(MANDIR)/man7/$$(basename $$m); done
+
+clean:
+	rm -rf build build-* flange

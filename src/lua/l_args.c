@@ -1,0 +1,135 @@
+/* Reading named fields from constructor tables, with the error messages
+ * that API.md promises. */
+#include <math.h>
+#include <string.h>
+
+#include "lua/l_common.h"
+
+const char *l_typename(lua_State *L, int idx)
+{
+    if (luaL_getmetafield(L, idx, "__name") == LUA_TSTRING) {
+        const char *name = lua_tostring(L, -1);
+        lua_pop(L, 1);   /* the string stays alive in the metatable */
+        return name;
+    }
+    return luaL_typename(L, idx);
+}
+
+int l_field_error(lua_State *L, const char *fn, const char *field,
+                  const char *expected, int idx)
+{
+    const char *got;
+    idx = lua_absindex(L, idx);
+    if (lua_type(L, idx) == LUA_TNUMBER) {
+        lua_Number x = lua_tonumber(L, idx);
+        got = lua_pushfstring(L, "%s", isnan(x) ? "nan" :
+                              isinf(x) ? (x > 0 ? "inf" : "-inf") :
+                              lua_tostring(L, idx));
+    } else {
+        got = l_typename(L, idx);
+    }
+    return luaL_error(L, "%s: field '%s' must be %s, got %s",
+                      fn, field, expected, got);
+}
+
+void l_check_table(lua_State *L, int idx, const char *fn, const char *what)
+{
+    if (lua_type(L, idx) != LUA_TTABLE)
+        luaL_error(L, "%s: expected a table of %s, got %s", fn,
+                   what ? what : "named fields", l_typename(L, idx));
+}
+
+void l_check_fields(lua_State *L, int t, const char *fn,
+                    const char *const *allowed, int allow_array)
+{
+    t = lua_absindex(L, t);
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) == LUA_TSTRING) {
+            const char *k = lua_tostring(L, -1);
+            int ok = 0;
+            for (const char *const *a = allowed; a && *a; a++)
+                if (strcmp(*a, k) == 0) { ok = 1; break; }
+            if (!ok) {
+                luaL_Buffer b;
+                luaL_buffinit(L, &b);
+                for (const char *const *a = allowed; a && *a; a++) {
+                    if (a != allowed) luaL_addstring(&b, ", ");
+                    luaL_addstring(&b, *a);
+                }
+                luaL_pushresult(&b);
+                luaL_error(L, "%s: unknown field '%s' (expected one of: %s)",
+                           fn, k, lua_tostring(L, -1));
+            }
+        } else if (!(allow_array && lua_isinteger(L, -1))) {
+            luaL_error(L, "%s: unexpected key of type %s", fn,
+                       luaL_typename(L, -1));
+        }
+    }
+}
+
+static const char *number_kind(int flags)
+{
+    if (flags & L_INTEGER)
+        return (flags & L_POSITIVE) ? "a positive integer" :
+               (flags & L_NONNEG) ? "a non-negative integer" : "an integer";
+    if (flags & L_POSITIVE) return "a positive number";
+    if (flags & L_NONNEG) return "a non-negative number";
+    if (flags & L_NONZERO) return "a non-zero finite number";
+    return "a finite number";
+}
+
+double l_get_number(lua_State *L, int t, const char *fn, const char *field,
+                    int flags, double def)
+{
+    double x;
+    int ty = lua_getfield(L, t, field);
+    if (ty == LUA_TNIL) {
+        if (flags & L_REQUIRED)
+            l_field_error(L, fn, field, number_kind(flags), -1);
+        lua_pop(L, 1);
+        return def;
+    }
+    if (ty != LUA_TNUMBER)
+        l_field_error(L, fn, field, number_kind(flags), -1);
+    x = lua_tonumber(L, -1);
+    if (!isfinite(x) ||
+        ((flags & L_POSITIVE) && !(x > 0)) ||
+        ((flags & L_NONNEG) && !(x >= 0)) ||
+        ((flags & L_NONZERO) && x == 0) ||
+        ((flags & L_INTEGER) && x != floor(x)))
+        l_field_error(L, fn, field, number_kind(flags), -1);
+    lua_pop(L, 1);
+    return x;
+}
+
+const char *l_get_string(lua_State *L, int t, const char *fn,
+                         const char *field, const char *def)
+{
+    const char *s;
+    int ty = lua_getfield(L, t, field);
+    if (ty == LUA_TNIL) {
+        lua_pop(L, 1);
+        return def;
+    }
+    if (ty != LUA_TSTRING)
+        l_field_error(L, fn, field, "a string", -1);
+    s = lua_tostring(L, -1);
+    lua_pop(L, 1);   /* still referenced by the table */
+    return s;
+}
+
+int l_get_boolean(lua_State *L, int t, const char *fn, const char *field, int def)
+{
+    int v, ty = lua_getfield(L, t, field);
+    if (ty == LUA_TNIL) {
+        lua_pop(L, 1);
+        return def;
+    }
+    if (ty != LUA_TBOOLEAN)
+        l_field_error(L, fn, field, "a boolean", -1);
+    v = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return v;
+}

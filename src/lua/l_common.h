@@ -1,0 +1,89 @@
+/* Shared declarations of the Lua bindings.  Physics lives in src/model and
+ * src/solve and knows nothing of Lua; these files know both. */
+#ifndef FLANGE_L_COMMON_H
+#define FLANGE_L_COMMON_H
+
+#include <signal.h>
+#include <lua.h>
+#include <lauxlib.h>
+
+#include "model/profile.h"
+#include "model/creep.h"
+#include "model/vehicle.h"
+#include "model/track.h"
+#include "model/result.h"
+
+#define FLANGE_VERSION "0.1.0"
+
+/* Metatable names (also what help() and completion look up). */
+#define L_PROFILE_MT  "flange.Profile"
+#define L_CREEP_MT    "flange.Creep"
+#define L_WHEELSET_MT "flange.Wheelset"
+#define L_TRUCK_MT    "flange.Truck"
+#define L_TRACK_MT    "flange.Track"
+#define L_SEGMENT_MT  "flange.Segment"
+#define L_RESULT_MT   "flange.Result"
+
+/* Set by the shell's SIGINT handler; long C loops poll it and stop with
+ * FL_EINTR.  Cleared by the shell before each chunk. */
+extern volatile sig_atomic_t l_interrupted;
+
+/* The Lua state that user callbacks run in: set by each binding that may
+ * evaluate the model (l_callback_enter) before calling into the core. */
+void l_callback_enter(lua_State *L);
+lua_State *l_callback_state(void);
+
+/* Submodule openers: each adds its fields to the table on top of the stack
+ * (the flange table) and leaves the stack as it found it. */
+void l_profile_open(lua_State *L);   /* flange.profile.{conical,poly,lua} */
+void l_measure_open(lua_State *L);   /* flange.profile.{table,load,fit}, flange.kalker, flange.data */
+void l_creep_open(lua_State *L);     /* flange.creep.* */
+void l_vehicle_open(lua_State *L);   /* flange.wheelset, flange.truck */
+void l_track_open(lua_State *L);     /* flange.track, tangent, spiral, curve */
+void l_simulate_open(lua_State *L);  /* flange.simulate and the Result type */
+void l_plot_open(lua_State *L);      /* flange.plot, the Result:plot method */
+void l_steady_open(lua_State *L);    /* flange.steady, sweep, limit_radius */
+
+/* Accessors for objects other bindings take as arguments.  Each raises
+ * "fn: field 'field' must be a <type>, got <type>" on a wrong value. */
+profile_t *l_profile_check(lua_State *L, int idx, const char *fn, const char *field);
+void l_profile_push(lua_State *L, profile_t *p);  /* takes ownership */
+creep_t *l_creep_check(lua_State *L, int idx, const char *fn, const char *field);
+/* A wheelset or truck userdata, as a vehicle. */
+const vehicle_t *l_vehicle_check(lua_State *L, int idx, const char *fn, const char *field);
+track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field);
+result_t *l_result_check(lua_State *L, int idx, const char *fn);
+void l_result_push(lua_State *L, result_t *r);    /* takes ownership */
+
+/* Argument helpers (l_args.c).  Messages follow API.md:
+ * "flange.truck: field 'kR' must be a non-negative number, got nil". */
+enum {
+    L_REQUIRED = 1,   /* the field must be present */
+    L_POSITIVE = 2,   /* > 0 */
+    L_NONNEG   = 4,   /* >= 0 */
+    L_NONZERO  = 8,   /* != 0 */
+    L_INTEGER  = 16   /* an integer value */
+};
+/* Raise unless the value at idx is a table. */
+void l_check_table(lua_State *L, int idx, const char *fn, const char *what);
+/* Raise on any string key of table t not in the NULL-terminated list
+ * (catches typos like kr for kR).  Integer keys are allowed when
+ * allow_array is non-zero. */
+void l_check_fields(lua_State *L, int t, const char *fn,
+                    const char *const *allowed, int allow_array);
+/* A finite number field; def when absent and not L_REQUIRED. */
+double l_get_number(lua_State *L, int t, const char *fn, const char *field,
+                    int flags, double def);
+/* A string field or def. */
+const char *l_get_string(lua_State *L, int t, const char *fn,
+                         const char *field, const char *def);
+/* A boolean field or def. */
+int l_get_boolean(lua_State *L, int t, const char *fn, const char *field, int def);
+/* Raise the standard message for field with what was expected and the
+ * actual value at idx. */
+int l_field_error(lua_State *L, const char *fn, const char *field,
+                  const char *expected, int idx);
+/* A readable name of the value's type, using __name for userdata. */
+const char *l_typename(lua_State *L, int idx);
+
+#endif

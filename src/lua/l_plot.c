@@ -1,0 +1,5 @@
+/* Placeholder: replaced by the module's own implementation. */
+#include "lua/l_common.h"
+
+void l_plot_open(lua_State *L) { (void)L; }
+

@@ -1,0 +1,59 @@
+/* A free wheelset or a two-axle flexible truck moving slowly along a track:
+ * the quasi-static right-hand side of MODEL.md secs. 4 and 5, and the
+ * channels a user reads from it (sec. 8). */
+#ifndef FLANGE_VEHICLE_H
+#define FLANGE_VEHICLE_H
+
+#include <stddef.h>
+#include "model/wheelset.h"
+#include "model/track.h"
+
+#define VEHICLE_PSI_MAX_DEFAULT 0.1   /* rad: small-angle guard on |psi| */
+
+typedef struct vehicle {
+    int naxles;                  /* 1: free wheelset, 2: truck */
+    const wheelset_t *ws[2];     /* axle 1 leads; ws[1] unused if naxles == 1 */
+    double a;                    /* half wheelbase (truck) */
+    double kL, kR;               /* lateral and yaw stiffness per wheelset */
+    double P;                    /* constant lateral force on the frame */
+    double psi_max;              /* guard: |psi_i| above this stops a run */
+} vehicle_t;
+
+/* Everything computed at one state.  Also the warm start for the next
+ * evaluation: if warm != 0, ax[i].creep is used as the Newton guess. */
+typedef struct vehicle_state {
+    double s;
+    double P;                    /* total frame force used */
+    double y3, psi3;             /* frame position (truck) */
+    double th1, th2;             /* turn integrals */
+    struct vehicle_axle {
+        double y, psi;           /* state */
+        double dy, dpsi;         /* rates d/ds */
+        double kappa;            /* curvature at the axle */
+        double d, e;             /* suspension deflections */
+        double Qy, Qpsi;         /* loads the creep forces balance */
+        ws_geom_t geom;
+        ws_creep_t creep;
+    } ax[2];
+    int warm;
+    int failed_axle;             /* axle (1-based) whose solve failed, or 0 */
+} vehicle_state_t;
+
+/* State dimension: 2 per axle. */
+size_t vehicle_dim(const vehicle_t *v);
+
+/* Evaluate at distance s and state x = (y1, psi1[, y2, psi2]).  Fills st,
+ * including the rates.  No allocation; Lua is called only through profile,
+ * law or track callbacks.  Returns FL_OK or a status code. */
+int vehicle_evaluate(const vehicle_t *v, const track_t *trk, double s,
+                     const double *x, vehicle_state_t *st);
+
+/* Output channels (MODEL.md sec. 8), named <quantity><axle><wheel>.  The
+ * list depends only on naxles.  vehicle_channels_fill writes
+ * vehicle_nchannels(v) values in that order. */
+size_t vehicle_nchannels(const vehicle_t *v);
+const char *vehicle_channel_name(const vehicle_t *v, size_t i);
+void vehicle_channels_fill(const vehicle_t *v, const vehicle_state_t *st,
+                           double *row);
+
+#endif

@@ -1,0 +1,50 @@
+/* Integrators along s: the report's fixed-step classical RK4 and GSL's
+ * adaptive and implicit steppers behind one small interface. */
+#ifndef FLANGE_INTEGRATE_H
+#define FLANGE_INTEGRATE_H
+
+#include <signal.h>
+#include <stddef.h>
+
+/* Right-hand side: dx/ds at (s, x).  Returns FL_OK or a status code; a
+ * non-OK status stops the run and is reported with s. */
+typedef int (*integ_rhs)(double s, const double *x, double *dxds, void *ctx);
+
+/* Called at s = from, then every `every` (and at `to`).  Non-OK stops. */
+typedef int (*integ_out)(double s, const double *x, void *ctx);
+
+enum integ_method {
+    INTEG_RK4,       /* classical fixed step (default) */
+    INTEG_RKF45, INTEG_RKCK, INTEG_RK8PD,      /* GSL adaptive explicit */
+    INTEG_MSBDF, INTEG_RK4IMP, INTEG_BSIMP,    /* GSL implicit, FD Jacobian */
+    INTEG_NMETHODS
+};
+
+typedef struct integ_opts {
+    enum integ_method method;
+    double from, to;
+    double step;         /* RK4 step; initial step for adaptive methods */
+    double every;        /* output spacing; <= 0 means every step */
+    double rtol, atol;   /* adaptive methods */
+    double hmin;         /* smallest step before FL_ESTEP */
+    volatile sig_atomic_t *interrupt;  /* checked every step; FL_EINTR */
+} integ_opts_t;
+
+typedef struct integ_report {
+    double s;            /* where the run stopped (the end on success) */
+    size_t nsteps;       /* accepted steps */
+    size_t nevals;       /* right-hand-side evaluations */
+    int status;
+} integ_report_t;
+
+/* Parse a method name ("rk4", "rkf45", ...); -1 if unknown. */
+int integ_method_from_name(const char *name);
+const char *integ_method_name(enum integ_method m);
+void integ_opts_default(integ_opts_t *o);
+
+/* Integrate x (dim values, updated in place) from o->from to o->to. */
+int integ_run(integ_rhs rhs, void *ctx, size_t dim, double *x,
+              const integ_opts_t *o, integ_out out, void *octx,
+              integ_report_t *rep);
+
+#endif
