@@ -20,7 +20,8 @@ typedef struct profile {
     double umin, umax;     /* valid range of u; -HUGE_VAL/HUGE_VAL if unbounded */
     double alpha;          /* PROFILE_CONICAL */
     size_t n;              /* PROFILE_POLY: number of coefficients */
-    double *c;             /*   c[0..n-1] */
+    double *c;             /*   c[0..n-1] in x = (u - u0)/uscale */
+    double u0, uscale;     /*   0 and 1 unless made by profile_poly_scaled */
     size_t npts;           /* PROFILE_TABLE: number of points */
     double *u, *g;         /*   the points, u strictly increasing */
     void *interp;          /*   gsl_interp * (kept opaque here) */
@@ -32,6 +33,9 @@ typedef struct profile {
 profile_t *profile_conical(double alpha);
 /* Copies c[0..n-1]; n >= 1. */
 profile_t *profile_poly(const double *c, size_t n);
+/* g(u) = sum c[k] x^k with x = (u - u0)/uscale (uscale > 0): a fitted
+ * polynomial stays well conditioned on its own interval. */
+profile_t *profile_poly_scaled(const double *c, size_t n, double u0, double uscale);
 /* Copies the points; u must be strictly increasing, n >= 3 (see
  * profile_table.c for the checks).  On failure returns NULL and sets *status. */
 profile_t *profile_table(const double *u, const double *g, size_t n, int *status);

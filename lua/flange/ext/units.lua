@@ -1,0 +1,19 @@
+-- flange.units: conversions into the inch-pound-second units of the
+-- examples (multiply a value in the named unit to get inches, or in/s^2).
+return function(flange)
+  flange.units = {
+    inch = 1,
+    ft = 12,
+    mile = 63360,
+    mm = 1 / 25.4,
+    m = 1 / 0.0254,
+    km = 1000 / 0.0254,
+    g = 9.80665 / 0.0254,   -- standard gravity in in/s^2 (386.0886)
+    mph = 63360 / 3600,     -- in/s
+    kmh = 1000 / 0.0254 / 3600,
+    lbf = 1,
+    N = 1 / 4.4482216152605, -- newton in lbf
+    kN = 1000 / 4.4482216152605,
+  }
+  flange.config = flange.config or {}
+end
