@@ -1,0 +1,178 @@
+/* Least-squares profile fits and the flange reference point (fit.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit.h>
+
+#include "model/fit.h"
+#include "model/status.h"
+
+static double horner(const double *c, int deg, double x)
+{
+    double s = 0;
+    for (int k = deg; k >= 0; k--) s = s * x + c[k];
+    return s;
+}
+
+/* Power-basis coefficients of sum_k a[k] T_k(x), by the recurrence
+ * T_{k+1} = 2x T_k - T_{k-1} carried on coefficient rows. */
+static int cheb_to_power(const double *a, int deg, double *c)
+{
+    double *t0 = calloc((size_t)deg + 2, sizeof *t0);
+    double *t1 = calloc((size_t)deg + 2, sizeof *t1);
+    double *t2 = calloc((size_t)deg + 2, sizeof *t2);
+    if (!t0 || !t1 || !t2) {
+        free(t0); free(t1); free(t2);
+        return FL_ENOMEM;
+    }
+    memset(c, 0, ((size_t)deg + 1) * sizeof *c);
+    t0[0] = 1;                    /* T_0 */
+    t1[1] = 1;                    /* T_1 */
+    c[0] = a[0];
+    if (deg >= 1) c[1] += a[1];
+    for (int k = 2; k <= deg; k++) {
+        for (int j = 0; j <= k; j++)
+            t2[j] = (j ? 2 * t1[j - 1] : 0) - t0[j];
+        for (int j = 0; j <= k; j++) c[j] += a[k] * t2[j];
+        double *t = t0; t0 = t1; t1 = t2; t2 = t;
+    }
+    free(t0); free(t1); free(t2);
+    return FL_OK;
+}
+
+int fit_points(const double *u, const double *g, size_t n, int deg,
+               double from, double to, double *c, double *u0, double *h,
+               fit_stats_t *st)
+{
+    gsl_matrix *X = NULL, *cov = NULL;
+    gsl_vector *y = NULL, *a = NULL;
+    gsl_multifit_linear_workspace *w = NULL;
+    size_t m = 0, i, row;
+    double chisq, mid = 0.5 * (from + to), half = 0.5 * (to - from);
+    int status = FL_ENOMEM;
+
+    memset(st, 0, sizeof *st);
+    if (deg < 0 || deg > FIT_MAX_DEGREE || !isfinite(from) || !isfinite(to) ||
+        !(from < to))
+        return FL_EINVAL;
+    for (i = 0; i < n; i++)
+        if (u[i] >= from && u[i] <= to) m++;
+    st->npts = m;
+    if (m < (size_t)deg + 1) return FL_EINVAL;
+
+    X = gsl_matrix_alloc(m, (size_t)deg + 1);
+    cov = gsl_matrix_alloc((size_t)deg + 1, (size_t)deg + 1);
+    y = gsl_vector_alloc(m);
+    a = gsl_vector_alloc((size_t)deg + 1);
+    w = gsl_multifit_linear_alloc(m, (size_t)deg + 1);
+    if (!X || !cov || !y || !a || !w) goto out;
+    for (i = 0, row = 0; i < n; i++) {
+        if (!(u[i] >= from && u[i] <= to)) continue;
+        double x = (u[i] - mid) / half, tkm = 1, tk = x;
+        gsl_matrix_set(X, row, 0, 1);
+        if (deg >= 1) gsl_matrix_set(X, row, 1, x);
+        for (int k = 2; k <= deg; k++) {
+            double t = 2 * x * tk - tkm;
+            tkm = tk;
+            tk = t;
+            gsl_matrix_set(X, row, (size_t)k, t);
+        }
+        gsl_vector_set(y, row, g[i]);
+        row++;
+    }
+    if (gsl_multifit_linear(X, y, a, cov, &chisq, w) != GSL_SUCCESS) {
+        status = FL_EINVAL;
+        goto out;
+    }
+    if ((status = cheb_to_power(a->data, deg, c)) != FL_OK) goto out;
+    *u0 = mid;
+    *h = half;
+
+    double ss = 0;
+    st->maxres = -1;
+    for (i = 0; i < n; i++) {
+        if (!(u[i] >= from && u[i] <= to)) continue;
+        double r = fabs(horner(c, deg, (u[i] - mid) / half) - g[i]);
+        ss += r * r;
+        if (r > st->maxres) {
+            st->maxres = r;
+            st->at = u[i];
+        }
+    }
+    st->rms = sqrt(ss / (double)m);
+    status = isfinite(st->rms) ? FL_OK : FL_ENONFINITE;
+out:
+    gsl_matrix_free(X);
+    gsl_matrix_free(cov);
+    gsl_vector_free(y);
+    gsl_vector_free(a);
+    gsl_multifit_linear_free(w);
+    return status;
+}
+
+int fit_profile(const profile_t *p, int deg, double from, double to,
+                size_t nsamples, double *c, double *u0, double *h,
+                fit_stats_t *st)
+{
+    double *u, *g, dg;
+    int status = FL_OK;
+
+    memset(st, 0, sizeof *st);
+    if (!isfinite(from) || !isfinite(to) || !(from < to)) return FL_EINVAL;
+    if (from < p->umin || to > p->umax) return FL_EOFFPROFILE;
+    if (p->kind == PROFILE_TABLE && nsamples == 0)
+        return fit_points(p->u, p->g, p->npts, deg, from, to, c, u0, h, st);
+    if (nsamples == 0) nsamples = FIT_DEFAULT_SAMPLES;
+    if (nsamples < 2) return FL_EINVAL;
+    u = malloc(nsamples * sizeof *u);
+    g = malloc(nsamples * sizeof *g);
+    if (!u || !g) {
+        status = FL_ENOMEM;
+        goto out;
+    }
+    for (size_t i = 0; i < nsamples && status == FL_OK; i++) {
+        u[i] = i + 1 == nsamples ? to : from + (to - from) * (double)i / (double)(nsamples - 1);
+        status = profile_eval(p, u[i], &g[i], &dg);
+    }
+    if (status == FL_OK)
+        status = fit_points(u, g, nsamples, deg, from, to, c, u0, h, st);
+out:
+    free(u);
+    free(g);
+    return status;
+}
+
+int fit_flange_point(const profile_t *p, double slope, double from, double to,
+                     double *uf)
+{
+    double lo = from, glo, dlo, v, d;
+    size_t nstep = FIT_FLANGE_SCAN;
+    int status;
+
+    if (!isfinite(slope) || !isfinite(from) || !isfinite(to) || !(from < to))
+        return FL_EINVAL;
+    if (p->kind == PROFILE_TABLE && 4 * p->npts > nstep) nstep = 4 * p->npts;
+    if ((status = profile_eval(p, lo, &glo, &dlo)) != FL_OK) return status;
+    if (dlo >= slope) {
+        *uf = lo;
+        return FL_OK;
+    }
+    for (size_t i = 1; i <= nstep; i++) {
+        double hi = i == nstep ? to : from + (to - from) * (double)i / (double)nstep;
+        if ((status = profile_eval(p, hi, &v, &d)) != FL_OK) return status;
+        if (d >= slope) {
+            /* bisection keeps g'(lo) < slope <= g'(hi) */
+            double a = lo, b = hi, tol = 1e-12 * (to - from);
+            while (b - a > tol) {
+                double mid = 0.5 * (a + b);
+                if ((status = profile_eval(p, mid, &v, &d)) != FL_OK) return status;
+                if (d >= slope) b = mid; else a = mid;
+            }
+            *uf = b;
+            return FL_OK;
+        }
+        lo = hi;
+    }
+    return FL_EOFFPROFILE;
+}
