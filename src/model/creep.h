@@ -32,7 +32,8 @@ typedef struct creep {
     void *ctx;
 } creep_t;
 
-creep_t *creep_new(enum creep_kind kind);   /* fields zeroed, eps default */
+/* Fields zeroed except eps = CREEP_EPS_DEFAULT and kA = kS = 1. */
+creep_t *creep_new(enum creep_kind kind);
 void creep_free(creep_t *law);
 
 /* h = S(w, N)/w and dh/dw at linear-force magnitude w >= 0. */
@@ -45,6 +46,10 @@ int creep_force(const creep_t *law, double v, double N, double *F, double *dFdv)
 /* Pi(v) = integral_0^v F(w', N) dv' for the isotropic law (fx == fy);
  * FL_EINVAL for laws without a closed form (callbacks). */
 int creep_potential(const creep_t *law, double v, double N, double *Pi);
+
+/* I(w) = integral_0^w S(w', N) dw' (so Pi(v) = I(f v)/f); FL_EINVAL for
+ * callbacks.  The creepage solve's potential. */
+int creep_sat_integral(const creep_t *law, double w, double N, double *I);
 
 /* 1 if the law has a friction limit (mu) at all. */
 int creep_saturates(const creep_t *law);

@@ -46,7 +46,9 @@ void profile_free(profile_t *p);
  * [umin, umax], or the callback's status.  No allocation. */
 int profile_eval(const profile_t *p, double u, double *g, double *dg);
 
-/* Internal: table evaluation, defined in profile_table.c. */
+/* Internal: table evaluation, defined in profile_table.c.  profile_free
+ * calls profile_table_release first (it frees interp and accel and may free
+ * u and g if it sets them to NULL), then frees c, u and g itself. */
 int profile_table_eval(const profile_t *p, double u, double *g, double *dg);
 void profile_table_release(profile_t *p);
 

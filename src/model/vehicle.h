@@ -43,7 +43,10 @@ typedef struct vehicle_state {
 size_t vehicle_dim(const vehicle_t *v);
 
 /* Evaluate at distance s and state x = (y1, psi1[, y2, psi2]).  Fills st,
- * including the rates.  No allocation; Lua is called only through profile,
+ * including the rates.  The frame force is v->P + track_force(trk, s); a
+ * free wheelset (no frame) carries it itself, a truck's frame shares it
+ * between the axles through kL.  psi_max <= 0 means the default.  On a
+ * failure st->failed_axle names the axle (0: not axle-specific).  No allocation; Lua is called only through profile,
  * law or track callbacks.  Returns FL_OK or a status code. */
 int vehicle_evaluate(const vehicle_t *v, const track_t *trk, double s,
                      const double *x, vehicle_state_t *st);
@@ -52,6 +55,13 @@ int vehicle_evaluate(const vehicle_t *v, const track_t *trk, double s,
  * list depends only on naxles.  vehicle_channels_fill writes
  * vehicle_nchannels(v) values in that order. */
 size_t vehicle_nchannels(const vehicle_t *v);
+/* The same list without a vehicle: naxles 1 (free wheelset) or 2 (truck).
+ * NULL past the end.  Channels do not include s.
+ *   truck:  y3 psi3 P, then per axle i
+ *   axle i: y_i psi_i vy_i kappa_i Fg_i Mg_i wear_i, then for each quantity
+ *           vx Fx Fy F N adh L LV nadal phi r the two wheels: vx_i1 vx_i2 ... */
+size_t vehicle_channels_count(int naxles);
+const char *vehicle_channels_name(int naxles, size_t i);
 const char *vehicle_channel_name(const vehicle_t *v, size_t i);
 void vehicle_channels_fill(const vehicle_t *v, const vehicle_state_t *st,
                            double *row);

@@ -1,0 +1,183 @@
+/* The quasi-static right-hand side of a free wheelset or a two-axle
+ * flexible truck (MODEL.md secs. 4, 5) and its output channels (sec. 8). */
+#include <math.h>
+
+#include "model/status.h"
+#include "model/vehicle.h"
+
+size_t vehicle_dim(const vehicle_t *v)
+{
+    return 2 * (size_t)v->naxles;
+}
+
+/* Solve one axle whose kappa, d, e (and so Qy, Qpsi) are set. */
+static int axle_solve(const vehicle_t *v, int i, double kLd, int warm,
+                      struct vehicle_axle *ax)
+{
+    const wheelset_t *ws = v->ws[i];
+    int st = wheelset_geometry(ws, ax->y, ax->psi, &ax->geom);
+    if (st != FL_OK) return st;
+    ax->Qy = -(ax->geom.Fg + kLd);
+    ax->Qpsi = (ax->geom.Mg - v->kR * ax->e) / ws->l;
+    st = wheelset_solve_creep(ws, &ax->geom, ax->Qy, ax->Qpsi,
+                              warm ? &ax->creep : NULL, &ax->creep);
+    if (st != FL_OK) return st;
+    ax->dy = ax->psi + ax->creep.vy;
+    ax->dpsi = ax->kappa + ax->creep.c / ws->l;
+    if (!isfinite(ax->dy) || !isfinite(ax->dpsi)) return FL_ENONFINITE;
+    return FL_OK;
+}
+
+int vehicle_evaluate(const vehicle_t *v, const track_t *trk, double s,
+                     const double *x, vehicle_state_t *st)
+{
+    double psi_max = v->psi_max > 0 ? v->psi_max : VEHICLE_PSI_MAX_DEFAULT;
+    double kLd[2];
+    int n = v->naxles, status, warm = st->warm;
+
+    st->s = s;
+    st->failed_axle = 0;
+    if (n != 1 && n != 2) return FL_EINVAL;
+    for (int i = 0; i < n; i++) {
+        st->ax[i].y = x[2 * i];
+        st->ax[i].psi = x[2 * i + 1];
+        if (!isfinite(x[2 * i]) || !isfinite(x[2 * i + 1])) {
+            st->failed_axle = i + 1;
+            return FL_ENONFINITE;
+        }
+        if (fabs(x[2 * i + 1]) > psi_max) {
+            st->failed_axle = i + 1;
+            return FL_EYAW;
+        }
+    }
+    if (!isfinite(s)) return FL_ENONFINITE;
+    status = track_force(trk, s, &st->P);
+    if (status != FL_OK) return status;
+    st->P += v->P;
+    if (!isfinite(st->P)) return FL_ENONFINITE;
+
+    if (n == 1) {
+        /* no frame: the wheelset carries P itself */
+        struct vehicle_axle *ax = &st->ax[0];
+        st->th1 = st->th2 = 0;
+        st->y3 = ax->y;
+        st->psi3 = ax->psi;
+        ax->kappa = track_curvature(trk, s);
+        ax->d = ax->e = 0;
+        kLd[0] = -st->P;
+    } else {
+        struct vehicle_axle *a1 = &st->ax[0], *a2 = &st->ax[1];
+        double a = v->a, kL = v->kL, kR = v->kR, D = kR + a * a * kL;
+        double th1, th2, ym = 0.5 * (a1->y + a2->y);
+        track_axles(trk, s, a, &a1->kappa, &a2->kappa, &th1, &th2);
+        st->th1 = th1;
+        st->th2 = th2;
+        /* frame equilibrium; with kR = kL = 0 the frame is arbitrary and
+         * sits midway (its deflections then carry no force) */
+        st->psi3 = D > 0 ? (kR * (a1->psi + a2->psi - th1 + th2) +
+                            kL * a * (a1->y - a2->y)) / (2 * D)
+                         : 0.5 * (a1->psi + a2->psi - th1 + th2);
+        /* kL*d written so that kL -> 0 leaves each axle P/2, its limit */
+        st->y3 = kL > 0 ? ym + 0.5 * st->P / kL : (st->P == 0 ? ym : NAN);
+        a1->d = a1->y - ym - a * st->psi3;
+        a2->d = a2->y - ym + a * st->psi3;
+        kLd[0] = kL * a1->d - 0.5 * st->P;
+        kLd[1] = kL * a2->d - 0.5 * st->P;
+        if (kL > 0) {
+            a1->d -= 0.5 * st->P / kL;
+            a2->d -= 0.5 * st->P / kL;
+        }
+        a1->e = a1->psi - st->psi3 - th1;
+        a2->e = a2->psi - st->psi3 + th2;
+    }
+    for (int i = 0; i < n; i++) {
+        status = axle_solve(v, i, kLd[i], warm, &st->ax[i]);
+        if (status != FL_OK) {
+            st->failed_axle = i + 1;
+            return status;
+        }
+    }
+    return FL_OK;
+}
+
+/* ---- channels ---------------------------------------------------------- */
+
+#define WHEEL(q, i) q #i "1", q #i "2"
+#define AXLE(i) "y" #i, "psi" #i, "vy" #i, "kappa" #i, "Fg" #i, "Mg" #i, \
+    "wear" #i, WHEEL("vx", i), WHEEL("Fx", i), WHEEL("Fy", i), \
+    WHEEL("F", i), WHEEL("N", i), WHEEL("adh", i), WHEEL("L", i), \
+    WHEEL("LV", i), WHEEL("nadal", i), WHEEL("phi", i), WHEEL("r", i)
+#define AXLE_NCH 29
+
+static const char *const names_wheelset[] = { AXLE(1) };
+static const char *const names_truck[] = { "y3", "psi3", "P", AXLE(1), AXLE(2) };
+
+size_t vehicle_channels_count(int naxles)
+{
+    return naxles == 1 ? sizeof names_wheelset / sizeof *names_wheelset
+                       : sizeof names_truck / sizeof *names_truck;
+}
+
+const char *vehicle_channels_name(int naxles, size_t i)
+{
+    if (i >= vehicle_channels_count(naxles)) return NULL;
+    return naxles == 1 ? names_wheelset[i] : names_truck[i];
+}
+
+size_t vehicle_nchannels(const vehicle_t *v)
+{
+    return vehicle_channels_count(v->naxles);
+}
+
+const char *vehicle_channel_name(const vehicle_t *v, size_t i)
+{
+    return vehicle_channels_name(v->naxles, i);
+}
+
+static void axle_fill(const wheelset_t *ws, const struct vehicle_axle *ax,
+                      double *row)
+{
+    const ws_geom_t *g = &ax->geom;
+    const ws_creep_t *c = &ax->creep;
+    double mu = creep_saturates(ws->creep) ? ws->creep->mu : NAN;
+    double vx[2] = { c->vx1, c->vx2 }, Fx[2] = { c->Fx1, c->Fx2 };
+    double Fy[2] = { c->Fy1, c->Fy2 }, F[2] = { c->F1, c->F2 };
+    double N[2] = { g->N1, g->N2 }, t[2] = { g->t1, g->t2 };
+    double r[2] = { g->r1, g->r2 }, L[2], wear = 0;
+
+    /* the wheel's lateral force on its rail, positive toward its field side */
+    L[0] = ws->W * g->t1 + c->Fy1;
+    L[1] = ws->W * g->t2 - c->Fy2;
+    for (int j = 0; j < 2; j++)
+        wear += fabs(Fx[j] * vx[j]) + fabs(Fy[j] * c->vy);
+    *row++ = ax->y;
+    *row++ = ax->psi;
+    *row++ = c->vy;
+    *row++ = ax->kappa;
+    *row++ = g->Fg;
+    *row++ = g->Mg;
+    *row++ = wear;
+    for (int j = 0; j < 2; j++) row[0 + j] = vx[j];
+    for (int j = 0; j < 2; j++) row[2 + j] = Fx[j];
+    for (int j = 0; j < 2; j++) row[4 + j] = Fy[j];
+    for (int j = 0; j < 2; j++) row[6 + j] = F[j];
+    for (int j = 0; j < 2; j++) row[8 + j] = N[j];
+    for (int j = 0; j < 2; j++) row[10 + j] = F[j] / (mu * N[j]);
+    for (int j = 0; j < 2; j++) row[12 + j] = L[j];
+    for (int j = 0; j < 2; j++) row[14 + j] = L[j] / ws->W;
+    for (int j = 0; j < 2; j++) row[16 + j] = (t[j] - mu) / (1 + mu * t[j]);
+    for (int j = 0; j < 2; j++) row[18 + j] = atan(t[j]);
+    for (int j = 0; j < 2; j++) row[20 + j] = r[j];
+}
+
+void vehicle_channels_fill(const vehicle_t *v, const vehicle_state_t *st,
+                           double *row)
+{
+    if (v->naxles == 2) {
+        *row++ = st->y3;
+        *row++ = st->psi3;
+        *row++ = st->P;
+    }
+    for (int i = 0; i < v->naxles; i++, row += AXLE_NCH)
+        axle_fill(v->ws[i], &st->ax[i], row);
+}

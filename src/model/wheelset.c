@@ -1,0 +1,254 @@
+/* Wheelset contact geometry (MODEL.md sec. 2) and the creepage equilibrium
+ * of sec. 4, solved by Newton's method with a backtracking line search. */
+#include <float.h>
+#include <math.h>
+
+#include "model/status.h"
+#include "model/wheelset.h"
+
+int wheelset_geometry(const wheelset_t *ws, double y, double psi, ws_geom_t *g)
+{
+    double g0, d0, gp, tp, gm, tm, l = ws->l, W = ws->W;
+    int st;
+    if (!isfinite(y) || !isfinite(psi)) return FL_ENONFINITE;
+    if ((st = profile_eval(ws->profile, ws->delta0, &g0, &d0)) != FL_OK ||
+        (st = profile_eval(ws->profile, ws->delta0 + y, &gp, &tp)) != FL_OK ||
+        (st = profile_eval(ws->profile, ws->delta0 - y, &gm, &tm)) != FL_OK)
+        return st;
+    g->r1 = ws->r + (gp - g0);
+    g->r2 = ws->r + (gm - g0);
+    g->t1 = tp;
+    g->t2 = tm;
+    g->N1 = W * sqrt(1 + tp * tp);
+    g->N2 = W * sqrt(1 + tm * tm);
+    /* r1 - r2 from the profile values directly: no cancellation against r */
+    g->Fg = W * ((gp - gm) / l + y * (tp + tm) / l + (tp - tm));
+    g->Mg = W * l * psi * (tp - tm);
+    if (!isfinite(g->r1) || !isfinite(g->r2) || !isfinite(g->N1) ||
+        !isfinite(g->N2) || !isfinite(g->Fg) || !isfinite(g->Mg))
+        return FL_ENONFINITE;
+    return FL_OK;
+}
+
+/* ---- creepage solve ----------------------------------------------------
+ * With I(w) the integral of S, Phi(vy, c) = sum_j I(w_j) - fy Qy vy - fx Qpsi c
+ * has the gradient (fy R0, fx R1), since dw_j/dvy = fy^2 vy/w_j and
+ * dw_j/dc = fx^2 vx_j/w_j.  Each w_j is the norm of an affine map and I is
+ * convex and increasing for a law whose force grows with w, so Phi is
+ * convex even with fx != fy: MODEL sec. 4's potential (times f when
+ * fx = fy).  Newton's step for R = 0 is Newton's step for grad Phi = 0 and
+ * goes downhill on Phi.  The line search judges Phi by its slope along the
+ * step, phi'(t) = (fy R0, fx R1).d, which only needs the residual: it works
+ * the same for user laws, whose I is unknown, and is free of the rounding
+ * in differences of Phi near the minimum. */
+
+#define SOLVE_MAXIT 50        /* Newton iterations */
+#define SOLVE_MAXLS 60        /* trial points per line search */
+#define SOLVE_RTOL  1e-12     /* residual relative to the force scale */
+#define WOLFE_C2    0.5       /* accepted slope, relative to the initial one */
+
+typedef struct solve_ctx {
+    const creep_t *law;
+    double fx, fy;
+    double a[2], N[2];
+    double Qy, Qpsi;
+} solve_ctx_t;
+
+/* Everything known at one trial point (vy, c). */
+typedef struct point {
+    double vy, c;
+    double R[2];          /* (sum Fy - Qy, sum Fx - Qpsi) */
+    double J[2][2];       /* d R / d(vy, c) */
+    double res, scale;    /* |R|_1 and the force scale it is judged by */
+    double vx[2], h[2], S[2];
+} point_t;
+
+static int eval_point(const solve_ctx_t *cx, point_t *p)
+{
+    double fx = cx->fx, fy = cx->fy, vy = p->vy, c = p->c;
+    p->R[0] = -cx->Qy;
+    p->R[1] = -cx->Qpsi;
+    p->J[0][0] = p->J[0][1] = p->J[1][0] = p->J[1][1] = 0;
+    p->scale = fabs(cx->Qy) + fabs(cx->Qpsi);
+    for (int j = 0; j < 2; j++) {
+        double vx = cx->a[j] + c, X = fx * vx, Y = fy * vy;
+        double w = hypot(X, Y), h, dh;
+        int st = creep_sat(cx->law, w, cx->N[j], &h, &dh);
+        if (st != FL_OK) return st;
+        p->R[0] += h * Y;
+        p->R[1] += h * X;
+        /* what rounding in a + c and in the sums can leave */
+        p->scale += h * (fx * (fabs(cx->a[j]) + fabs(c)) + fabs(Y));
+        p->vx[j] = vx;
+        p->h[j] = h;
+        p->S[j] = h * w;
+        /* dGx/dvx = h fx + h' fx^3 vx^2/w, dGx/dvy = h' fx vx fy^2 vy/w, ... */
+        p->J[0][0] += h * fy;
+        p->J[1][1] += h * fx;
+        if (w > 0) {
+            double k = dh / w;
+            p->J[0][0] += k * fy * Y * Y;
+            p->J[0][1] += k * fx * X * Y;
+            p->J[1][0] += k * fy * X * Y;
+            p->J[1][1] += k * fx * X * X;
+        }
+    }
+    p->res = fabs(p->R[0]) + fabs(p->R[1]);
+    if (!isfinite(p->res) || !isfinite(p->J[0][0] + p->J[0][1] + p->J[1][0] + p->J[1][1]))
+        return FL_ENONFINITE;
+    return FL_OK;
+}
+
+static int converged(const point_t *p)
+{
+    return p->res <= SOLVE_RTOL * p->scale + DBL_MIN;
+}
+
+/* phi'(t) along (d0, d1) at a trial point */
+static double slope_at(const solve_ctx_t *cx, const point_t *q, double d0, double d1)
+{
+    return cx->fy * q->R[0] * d0 + cx->fx * q->R[1] * d1;
+}
+
+/* From p along (d0, d1), with phi'(0) = s0 < 0: phi' grows with t, so any t
+ * with phi'(t) <= 0 lowers Phi.  Accept the first t whose slope is at most
+ * c2 of the initial one in size (a strong Wolfe point; on the far side of
+ * the minimum only if the residual fell too, which keeps Newton's full
+ * steps), expanding past steps that stop short and bracketing overshoots
+ * with safeguarded secant steps. */
+static int line_search(const solve_ctx_t *cx, const point_t *p, double d0,
+                       double d1, double s0, point_t *q)
+{
+    double lo = 0, slo = s0, hi = HUGE_VAL, shi = NAN, t = 1;
+    point_t best;
+    int have_best = 0;
+    for (int k = 0; k < SOLVE_MAXLS; k++) {
+        double s, w;
+        int st;
+        q->vy = p->vy + t * d0;
+        q->c = p->c + t * d1;
+        st = eval_point(cx, q);
+        if (st == FL_ECALLBACK) return st;
+        if (st == FL_OK) {
+            if (converged(q)) return FL_OK;
+            s = slope_at(cx, q, d0, d1);
+            if (s <= 0) {
+                if (s >= WOLFE_C2 * s0) return FL_OK;
+                best = *q;
+                have_best = 1;
+                lo = t;
+                slo = s;
+                if (hi == HUGE_VAL) {    /* the step stopped short */
+                    t *= 4;
+                    continue;
+                }
+            } else {
+                if (s <= -WOLFE_C2 * s0 && q->res < p->res) return FL_OK;
+                hi = t;
+                shi = s;
+            }
+        } else {                         /* overflow far out: come back */
+            hi = t;
+            shi = NAN;
+        }
+        w = hi - lo;
+        t = isfinite(shi) ? lo + w * (-slo) / (shi - slo) : lo + 0.5 * w;
+        if (!(t >= lo + 0.1 * w)) t = lo + 0.1 * w;
+        if (!(t <= hi - 0.1 * w)) t = hi - 0.1 * w;
+    }
+    if (!have_best) return FL_ENOCONV;
+    *q = best;
+    return FL_OK;
+}
+
+/* The linear solution with each wheel's small-creepage coefficient. */
+static int linear_start(const solve_ctx_t *cx, double *vy, double *c)
+{
+    double h0[2], dh, hs;
+    for (int j = 0; j < 2; j++) {
+        int st = creep_sat(cx->law, 0.0, cx->N[j], &h0[j], &dh);
+        if (st != FL_OK) return st;
+    }
+    hs = h0[0] + h0[1];
+    if (hs > 0 && isfinite(hs)) {
+        *vy = cx->Qy / (cx->fy * hs);
+        *c = (cx->Qpsi / cx->fx - h0[0] * cx->a[0] - h0[1] * cx->a[1]) / hs;
+    } else {
+        *vy = 0;
+        *c = -0.5 * (cx->a[0] + cx->a[1]);
+    }
+    return FL_OK;
+}
+
+static void fill_out(const solve_ctx_t *cx, const point_t *p, int iters,
+                     ws_creep_t *out)
+{
+    out->vy = p->vy;
+    out->c = p->c;
+    out->vx1 = p->vx[0];
+    out->vx2 = p->vx[1];
+    out->Fx1 = p->h[0] * cx->fx * p->vx[0];
+    out->Fy1 = p->h[0] * cx->fy * p->vy;
+    out->Fx2 = p->h[1] * cx->fx * p->vx[1];
+    out->Fy2 = p->h[1] * cx->fy * p->vy;
+    out->F1 = p->S[0];
+    out->F2 = p->S[1];
+    out->h1 = p->h[0];
+    out->h2 = p->h[1];
+    out->iters = iters;
+}
+
+int wheelset_solve_creep(const wheelset_t *ws, const ws_geom_t *g,
+                         double Qy, double Qpsi,
+                         const ws_creep_t *guess, ws_creep_t *out)
+{
+    const creep_t *law = ws->creep;
+    solve_ctx_t cx;
+    point_t p, q;
+    int st, it;
+
+    if (!isfinite(Qy) || !isfinite(Qpsi)) return FL_ENONFINITE;
+    cx.law = law;
+    cx.fx = law->kind == CREEP_CALLBACK ? 1.0 : law->fx;
+    cx.fy = law->kind == CREEP_CALLBACK ? 1.0 : law->fy;
+    if (!(cx.fx > 0) || !(cx.fy > 0)) return FL_EINVAL;
+    cx.a[0] = (g->r1 - ws->r) / ws->r;
+    cx.a[1] = (ws->r - g->r2) / ws->r;
+    cx.N[0] = g->N1;
+    cx.N[1] = g->N2;
+    cx.Qy = Qy;
+    cx.Qpsi = Qpsi;
+
+    /* the guess may alias out: read it before anything is written */
+    if (guess && isfinite(guess->vy) && isfinite(guess->c)) {
+        p.vy = guess->vy;
+        p.c = guess->c;
+    } else if ((st = linear_start(&cx, &p.vy, &p.c)) != FL_OK) {
+        return st;
+    }
+    if ((st = eval_point(&cx, &p)) != FL_OK) return st;
+
+    for (it = 0; !converged(&p); it++) {
+        double det, d0, d1, s0;
+        if (it == SOLVE_MAXIT) return FL_ENOCONV;
+        det = p.J[0][0] * p.J[1][1] - p.J[0][1] * p.J[1][0];
+        d0 = (p.R[1] * p.J[0][1] - p.R[0] * p.J[1][1]) / det;
+        d1 = (p.R[0] * p.J[1][0] - p.R[1] * p.J[0][0]) / det;
+        s0 = slope_at(&cx, &p, d0, d1);
+        if (!isfinite(d0) || !isfinite(d1) || !(s0 < 0)) {
+            /* singular Jacobian, or a law whose force falls with creepage:
+             * go down Phi along -(R0, R1), which has slope -(fy R0^2 +
+             * fx R1^2)/jn, scaled to creepage units by the Jacobian */
+            double jn = fabs(p.J[0][0]) + fabs(p.J[0][1]) +
+                        fabs(p.J[1][0]) + fabs(p.J[1][1]);
+            if (!(jn > 0) || !isfinite(jn)) return FL_ENOCONV;
+            d0 = -p.R[0] / jn;
+            d1 = -p.R[1] / jn;
+            s0 = slope_at(&cx, &p, d0, d1);
+        }
+        if ((st = line_search(&cx, &p, d0, d1, s0, &q)) != FL_OK) return st;
+        p = q;
+    }
+    fill_out(&cx, &p, it, out);
+    return FL_OK;
+}

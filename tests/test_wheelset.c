@@ -1,0 +1,306 @@
+/* Wheelset geometry (MODEL.md sec. 2) and the creepage solve (sec. 4). */
+#include "engine_common.h"
+
+#define MU 0.2
+
+static void test_conical_geometry(void **state)
+{
+    double alpha = 0.05;
+    profile_t *p = profile_conical(alpha);
+    creep_t *law = law_make(CREEP_LINEAR, WS_F, WS_F, 0);
+    wheelset_t ws = ws_make(p, law);
+    ws_geom_t g;
+    (void)state;
+    ws.delta0 = 0.13;   /* any neutral point: a cone has no preferred one */
+    for (double y = -0.6; y <= 0.6; y += 0.1) {
+        assert_int_equal(wheelset_geometry(&ws, y, 0.004, &g), FL_OK);
+        /* closed forms of sec. 2, to rounding (1e-12 relative) */
+        NEAR(g.r1 - g.r2, 2 * alpha * y, 1e-12 * WS_R, "r1 - r2 = 2 alpha y");
+        NEAR(g.r1 + g.r2, 2 * WS_R, 1e-12 * WS_R, "r1 + r2 = 2r");
+        NEAR(g.Fg, 4 * WS_W * alpha * y / WS_L, 1e-12 * WS_W * alpha, "Fg = 4 W alpha y/l");
+        NEAR(g.Mg, 0, 1e-12 * WS_W, "Mg = 0");
+        RNEAR(g.N1, WS_W * sqrt(1 + alpha * alpha), 1e-15, "N1");
+        RNEAR(g.N2, WS_W * sqrt(1 + alpha * alpha), 1e-15, "N2");
+    }
+    profile_free(p);
+    creep_free(law);
+}
+
+/* V(y) = W[(r1 - r2) y/l + r1 + r2 - 2r] is the work of the loads as the
+ * wheelset rises (MODEL eq. 3): Fg = dV/dy. */
+static double potential_V(const wheelset_t *ws, double y)
+{
+    ws_geom_t g;
+    assert_int_equal(wheelset_geometry(ws, y, 0, &g), FL_OK);
+    return ws->W * ((g.r1 - g.r2) * y / ws->l + g.r1 + g.r2 - 2 * ws->r);
+}
+
+static void test_flanged_Fg_is_potential_gradient(void **state)
+{
+    profile_t *p = flanged_poly();
+    creep_t *law = law_make(CREEP_LINEAR, WS_F, WS_F, 0);
+    wheelset_t ws = ws_make(p, law);
+    ws_geom_t g;
+    (void)state;
+    ws.delta0 = 0.1;
+    for (double y = -0.55; y <= 0.55; y += 0.05) {
+        double h = 1e-5, dV = (potential_V(&ws, y + h) - potential_V(&ws, y - h)) / (2 * h);
+        assert_int_equal(wheelset_geometry(&ws, y, 0.01, &g), FL_OK);
+        /* truncation h^2 V'''/6 with V''' <~ W g''' <~ 2e4*80 here: < 3e-5
+         * lbf; rounding 2.2e-16*W*r/h ~ 7e-6 lbf */
+        NEAR(g.Fg, dV, 1e-4, "Fg = dV/dy");
+        NEAR(g.Mg, WS_W * WS_L * 0.01 * (g.t1 - g.t2), 1e-12 * WS_W, "Mg = W l psi (t1 - t2)");
+        RNEAR(g.N1, WS_W / cos(atan(g.t1)), 1e-14, "N1 cos(phi1) = W");
+    }
+    assert_int_equal(wheelset_geometry(&ws, NAN, 0, &g), FL_ENONFINITE);
+    assert_int_equal(wheelset_geometry(&ws, 0, INFINITY, &g), FL_ENONFINITE);
+    p->umax = 0.5;
+    assert_int_equal(wheelset_geometry(&ws, 0.45, 0, &g), FL_EOFFPROFILE);
+    profile_free(p);
+    creep_free(law);
+}
+
+/* ---- creepage solve ---- */
+
+static void check_balance(const wheelset_t *ws, const ws_geom_t *g, double Qy,
+                          double Qpsi, const ws_creep_t *c, double rtol)
+{
+    /* recompute the forces from the returned creepages independently */
+    const creep_t *law = ws->creep;
+    double a1 = (g->r1 - ws->r) / ws->r, a2 = (ws->r - g->r2) / ws->r;
+    double fx = law->kind == CREEP_CALLBACK ? 1 : law->fx;
+    double fy = law->kind == CREEP_CALLBACK ? 1 : law->fy;
+    double vx[2] = { a1 + c->c, a2 + c->c }, N[2] = { g->N1, g->N2 };
+    double sy = 0, sx = 0, scale = fabs(Qy) + fabs(Qpsi);
+    NEAR(c->vx1, vx[0], 1e-15 * fabs(vx[0]), "vx1 = a1 + c");
+    NEAR(c->vx2, vx[1], 1e-15 * fabs(vx[1]), "vx2 = a2 + c");
+    for (int j = 0; j < 2; j++) {
+        double h, dh, w = hypot(fx * vx[j], fy * c->vy);
+        assert_int_equal(creep_sat(law, w, N[j], &h, &dh), FL_OK);
+        sy += h * fy * c->vy;
+        sx += h * fx * vx[j];
+        scale += h * (fx * (fabs(vx[j]) + fabs(c->c) + fabs(j ? a2 : a1)) + fy * fabs(c->vy));
+        if (creep_saturates(law))
+            /* never above the friction limit beyond the regularisation */
+            assert_true(h * w <= law->mu * N[j] + law->eps * w * (1 + 1e-12));
+    }
+    NEAR(sy, Qy, rtol * scale, "lateral balance");
+    NEAR(sx, Qpsi, rtol * scale, "yaw balance");
+}
+
+static void test_linear_solve_is_closed_form(void **state)
+{
+    profile_t *p = flanged_poly();
+    creep_t *iso = law_make(CREEP_LINEAR, WS_F, WS_F, 0);
+    creep_t *aniso = law_make(CREEP_LINEAR, 1.3 * WS_F, 0.8 * WS_F, 0);
+    wheelset_t ws = ws_make(p, iso);
+    ws_geom_t g;
+    ws_creep_t c;
+    uint64_t seed = 99;
+    (void)state;
+    for (int k = 0; k < 200; k++) {
+        double y = rnd_in(&seed, -0.5, 0.5), Qy = rnd_in(&seed, -1e4, 1e4);
+        double Qpsi = rnd_in(&seed, -1e4, 1e4), a1, a2;
+        ws.creep = (k & 1) ? aniso : iso;
+        assert_int_equal(wheelset_geometry(&ws, y, 0, &g), FL_OK);
+        a1 = (g.r1 - WS_R) / WS_R;
+        a2 = (WS_R - g.r2) / WS_R;
+        assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, &c), FL_OK);
+        /* vy = Qy/(2 fy), c = Qpsi/(2 fx) - (a1 + a2)/2, to rounding */
+        RNEAR(c.vy, Qy / (2 * ws.creep->fy), 1e-13, "vy");
+        NEAR(c.c, Qpsi / (2 * ws.creep->fx) - 0.5 * (a1 + a2),
+             1e-13 * (fabs(Qpsi) / ws.creep->fx + fabs(a1) + fabs(a2)), "c");
+        assert_true(c.iters <= 1);
+    }
+    profile_free(p);
+    creep_free(iso);
+    creep_free(aniso);
+}
+
+/* Random states of a flanged wheelset under each law, loads from a tiny
+ * fraction to 100 times the friction capacity, cold and warm starts. */
+static void random_states(creep_t *law, int n, uint64_t seed, int *maxit)
+{
+    profile_t *p = flanged_poly();
+    wheelset_t ws = ws_make(p, law);
+    ws_geom_t g;
+    ws_creep_t c, warm;
+    double cap = 2 * MU * WS_W;
+    *maxit = 0;
+    for (int k = 0; k < n; k++) {
+        double y = rnd_in(&seed, -0.6, 0.6), psi = rnd_in(&seed, -0.02, 0.02);
+        double Qy = (rnd(&seed) < 0.5 ? -1 : 1) * cap * pow(10, rnd_in(&seed, -6, 2));
+        double Qpsi = (rnd(&seed) < 0.5 ? -1 : 1) * cap * pow(10, rnd_in(&seed, -6, 2));
+        int st;
+        if (rnd(&seed) < 0.2) Qpsi = 0;
+        if (rnd(&seed) < 0.1) Qy = 0;
+        assert_int_equal(wheelset_geometry(&ws, y, psi, &g), FL_OK);
+        st = wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, &c);
+        if (st != FL_OK)
+            print_error("no convergence: y %.17g Qy %.17g Qpsi %.17g\n", y, Qy, Qpsi);
+        assert_int_equal(st, FL_OK);
+        check_balance(&ws, &g, Qy, Qpsi, &c, 1e-11);
+        if (c.iters > *maxit) *maxit = c.iters;
+        /* a warm start from a random, possibly poor, guess */
+        warm.vy = c.vy * rnd_in(&seed, -3, 3) + rnd_in(&seed, -1e-3, 1e-3);
+        warm.c = c.c * rnd_in(&seed, -3, 3) + rnd_in(&seed, -1e-3, 1e-3);
+        st = wheelset_solve_creep(&ws, &g, Qy, Qpsi, &warm, &warm);
+        if (st != FL_OK)
+            print_error("warm start failed: y %.17g Qy %.17g Qpsi %.17g\n", y, Qy, Qpsi);
+        assert_int_equal(st, FL_OK);
+        check_balance(&ws, &g, Qy, Qpsi, &warm, 1e-11);
+        if (warm.iters > *maxit) *maxit = warm.iters;
+    }
+    profile_free(p);
+}
+
+static void test_random_states_cooperrider(void **state)
+{
+    creep_t *law = law_make(CREEP_COOPERRIDER, WS_F, WS_F, MU);
+    int maxit;
+    (void)state;
+    random_states(law, 10000, 1, &maxit);
+    print_message("Cooperrider isotropic: at most %d Newton iterations\n", maxit);
+    creep_free(law);
+}
+
+static void test_random_states_anisotropic(void **state)
+{
+    creep_t *law = law_make(CREEP_COOPERRIDER, 1.4 * WS_F, 0.7 * WS_F, MU);
+    int maxit;
+    (void)state;
+    random_states(law, 10000, 2, &maxit);
+    print_message("Cooperrider anisotropic: at most %d Newton iterations\n", maxit);
+    creep_free(law);
+}
+
+static void test_random_states_polach(void **state)
+{
+    creep_t *law = law_make(CREEP_POLACH, WS_F, WS_F, MU);
+    int maxit;
+    (void)state;
+    law->kA = 1;
+    law->kS = 0.4;
+    random_states(law, 5000, 3, &maxit);
+    print_message("Polach kA = 1, kS = 0.4: at most %d Newton iterations\n", maxit);
+    law->kA = 0.3;
+    law->kS = 0.1;
+    law->fy = 0.8 * WS_F;
+    random_states(law, 5000, 4, &maxit);
+    print_message("Polach kA = 0.3, kS = 0.1, anisotropic: at most %d Newton iterations\n", maxit);
+    creep_free(law);
+}
+
+/* The Cooperrider law again, as a user callback (fx = fy = 1, residual
+ * line search): the same solution as the built-in isotropic path, and the
+ * anisotropic path with fy a hair off fx agrees too. */
+static int cb_cooperrider(void *ctx, double v, double N, double *F, double *dF)
+{
+    const creep_t *law = ctx;
+    return creep_force(law, v, N, F, dF);
+}
+
+static void test_paths_agree(void **state)
+{
+    profile_t *p = flanged_poly();
+    creep_t *iso = law_make(CREEP_COOPERRIDER, WS_F, WS_F, MU);
+    creep_t *near = law_make(CREEP_COOPERRIDER, WS_F, WS_F * (1 + 1e-13), MU);
+    creep_t *cb = creep_new(CREEP_CALLBACK);
+    wheelset_t ws = ws_make(p, iso);
+    ws_geom_t g;
+    ws_creep_t c0, c1, c2;
+    uint64_t seed = 5;
+    (void)state;
+    cb->fn = cb_cooperrider;
+    cb->ctx = iso;
+    for (int k = 0; k < 2000; k++) {
+        double y = rnd_in(&seed, -0.6, 0.6), cap = 2 * MU * WS_W;
+        double Qy = rnd_in(&seed, -1.5, 1.5) * cap, Qpsi = rnd_in(&seed, -1.5, 1.5) * cap;
+        ws.creep = iso;
+        assert_int_equal(wheelset_geometry(&ws, y, 0, &g), FL_OK);
+        assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, &c0), FL_OK);
+        ws.creep = near;
+        assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, &c1), FL_OK);
+        ws.creep = cb;
+        assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, &c2), FL_OK);
+        /* the solution is unique; in sliding its sensitivity to the forces
+         * is 1/(eps f), so compare forces tightly and creepages loosely */
+        NEAR(c1.Fy1, c0.Fy1, 1e-9 * cap, "Fy1 anisotropic path");
+        NEAR(c1.Fx2, c0.Fx2, 1e-9 * cap, "Fx2 anisotropic path");
+        NEAR(c2.Fy1, c0.Fy1, 1e-9 * cap, "Fy1 callback path");
+        NEAR(c2.Fx2, c0.Fx2, 1e-9 * cap, "Fx2 callback path");
+        /* the callback works in creepage units with fx = fy = 1 */
+        NEAR(c2.vy, c0.vy, 1e-6 * fabs(c0.vy) + 1e-12, "vy callback path");
+        NEAR(c1.vy, c0.vy, 1e-6 * fabs(c0.vy) + 1e-12, "vy anisotropic path");
+    }
+    profile_free(p);
+    creep_free(iso);
+    creep_free(near);
+    creep_free(cb);
+}
+
+/* Deep gross sliding: the load is far beyond 2 mu N, so the wheel slides
+ * at the regularised slope eps: (Qy - 2 mu N) = 2 eps (w - 3 mu N). */
+static void test_deep_sliding_closed_form(void **state)
+{
+    profile_t *p = profile_conical(0.05);
+    creep_t *law = law_make(CREEP_COOPERRIDER, WS_F, WS_F, MU);
+    wheelset_t ws = ws_make(p, law);
+    ws_geom_t g;
+    ws_creep_t c;
+    double M, Qy, w;
+    (void)state;
+    assert_int_equal(wheelset_geometry(&ws, 0, 0, &g), FL_OK);
+    M = MU * g.N1;
+    Qy = 50 * 2 * M;
+    assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, 0, NULL, &c), FL_OK);
+    w = (Qy / 2 - M) / law->eps + 3 * M;
+    RNEAR(c.vy * WS_F, w, 1e-9, "sliding creepage");
+    NEAR(c.c, 0, 1e-12 * fabs(c.vy), "no longitudinal creep");
+    profile_free(p);
+    creep_free(law);
+}
+
+/* A user law bounded by Fmax = 1000 lbf cannot balance Qy = 2500 lbf: the
+ * solve must say so rather than return a value. */
+static int cb_tanh(void *ctx, double v, double N, double *F, double *dF)
+{
+    double Fmax = 1000, x = WS_F * v / Fmax;
+    (void)ctx; (void)N;
+    *F = Fmax * tanh(x);
+    *dF = WS_F / (cosh(x) * cosh(x));
+    return FL_OK;
+}
+
+static void test_no_solution_is_reported(void **state)
+{
+    profile_t *p = profile_conical(0.05);
+    creep_t *law = creep_new(CREEP_CALLBACK);
+    wheelset_t ws = ws_make(p, law);
+    ws_geom_t g;
+    ws_creep_t c;
+    (void)state;
+    law->fn = cb_tanh;
+    assert_int_equal(wheelset_geometry(&ws, 0.1, 0, &g), FL_OK);
+    assert_int_equal(wheelset_solve_creep(&ws, &g, 1500, 0, NULL, &c), FL_OK);
+    check_balance(&ws, &g, 1500, 0, &c, 1e-11);
+    assert_int_equal(wheelset_solve_creep(&ws, &g, 2500, 0, NULL, &c), FL_ENOCONV);
+    profile_free(p);
+    creep_free(law);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_conical_geometry),
+        cmocka_unit_test(test_flanged_Fg_is_potential_gradient),
+        cmocka_unit_test(test_linear_solve_is_closed_form),
+        cmocka_unit_test(test_random_states_cooperrider),
+        cmocka_unit_test(test_random_states_anisotropic),
+        cmocka_unit_test(test_random_states_polach),
+        cmocka_unit_test(test_paths_agree),
+        cmocka_unit_test(test_deep_sliding_closed_form),
+        cmocka_unit_test(test_no_solution_is_reported),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
