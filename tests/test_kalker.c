@@ -12,8 +12,10 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_ellint.h>
 
+#include "model/creep.h"
 #include "model/kalker.h"
 #include "model/status.h"
+#include "model/wheelset.h"
 
 #define CSV "data/kalker-coefficients.csv"
 
@@ -242,6 +244,84 @@ static void test_contact(void **state)
     assert_int_equal(kalker_contact(2e4, 18, HUGE_VAL, 12, E, 0.6, &k), FL_EINVAL);
 }
 
+
+/* --- Kalker's separate fx, fy in the creepage solve ----------------------- */
+
+/* An isotropic law F(v, N) written as a user function: the Cooperrider law
+ * evaluated in creepage units (law:force), so the solve sees only |v|. */
+static int iso_force(void *ctx, double v, double N, double *F, double *dFdv)
+{
+    return creep_force(ctx, v, N, F, dFdv);
+}
+
+static void solve(const creep_t *law, double Qy, double Qpsi, ws_creep_t *out)
+{
+    wheelset_t ws = { .r = 18, .l = 30, .W = 20000, .delta0 = 0, .profile = NULL, .creep = law };
+    ws_geom_t g = { .r1 = 18.05, .r2 = 17.97, .t1 = 0.05, .t2 = 0.05,
+                    .N1 = 20000 * sqrt(1 + 0.0025), .N2 = 20000 * sqrt(1 + 0.0025) };
+    assert_int_equal(wheelset_solve_creep(&ws, &g, Qy, Qpsi, NULL, out), FL_OK);
+}
+
+/* With fx = fy = f the resultant formulation (saturation of the linear
+ * force (fx vx, fy vy)) is the isotropic law F(v) of MODEL sec. 3: the
+ * built-in Cooperrider law and the same law given as an isotropic user
+ * function reach the same creepages and forces, to 1e-10 relative, from
+ * light loads to partial sliding. */
+static void test_equal_coefficients_match_isotropic(void **state)
+{
+    kalker_contact_t k;
+    assert_int_equal(kalker_contact(20000, 18, HUGE_VAL, 10, 30e6, 0.3, &k), FL_OK);
+    creep_t *law = creep_new(CREEP_COOPERRIDER), *iso = creep_new(CREEP_CALLBACK);
+    law->fx = law->fy = k.f22;
+    law->mu = 0.3;
+    iso->fn = iso_force;
+    iso->ctx = law;
+    const double loads[][2] = { { 100, 50 }, { 2000, -800 }, { 5000, 2000 }, { 9000, 3000 } };
+    for (size_t i = 0; i < sizeof loads / sizeof loads[0]; i++) {
+        ws_creep_t a, b;
+        solve(law, loads[i][0], loads[i][1], &a);
+        solve(iso, loads[i][0], loads[i][1], &b);
+        double sv = fmax(fabs(a.vy), fabs(a.c)), sf = fmax(fabs(a.F1), fabs(a.F2));
+        assert_true(fabs(a.vy - b.vy) <= 1e-10 * sv && fabs(a.c - b.c) <= 1e-10 * sv);
+        assert_true(fabs(a.Fx1 - b.Fx1) <= 1e-10 * sf && fabs(a.Fy2 - b.Fy2) <= 1e-10 * sf);
+        assert_true(fabs(a.F1 - b.F1) <= 1e-10 * sf);
+    }
+    creep_free(iso);
+    creep_free(law);
+}
+
+/* With Kalker's fx = f11 != fy = f22: linear creep has the closed form
+ * vy = Qy/(2 fy), c = Qpsi/(2 fx) - (a1 + a2)/2; a saturating law
+ * balances the loads with forces that scale (fx vx, fy vy) by one factor
+ * h(w), w = |(fx vx, fy vy)| (checked with creep_sat, 1e-9 of the load). */
+static void test_kalker_coefficients_in_solve(void **state)
+{
+    kalker_contact_t k;
+    ws_creep_t s;
+    assert_int_equal(kalker_contact(20000, 18, HUGE_VAL, 10, 30e6, 0.3, &k), FL_OK);
+    assert_true(k.f11 > 1.05 * k.f22);
+    creep_t *lin = creep_new(CREEP_LINEAR), *coop = creep_new(CREEP_COOPERRIDER);
+    lin->fx = coop->fx = k.f11;
+    lin->fy = coop->fy = k.f22;
+    coop->mu = 0.3;
+    double Qy = 3000, Qpsi = -1500, a1 = 0.05 / 18, a2 = 0.03 / 18;
+    solve(lin, Qy, Qpsi, &s);
+    assert_true(fabs(s.vy - Qy / (2 * k.f22)) <= 1e-12 * fabs(s.vy));
+    assert_true(fabs(s.c - (Qpsi / (2 * k.f11) - (a1 + a2) / 2)) <= 1e-12 * fabs(a1));
+    solve(coop, Qy, Qpsi, &s);
+    double vx[2] = { a1 + s.c, a2 + s.c }, N = 20000 * sqrt(1.0025), Fx = 0, Fy = 0;
+    for (int j = 0; j < 2; j++) {
+        double X = k.f11 * vx[j], Y = k.f22 * s.vy, h, dh;
+        assert_int_equal(creep_sat(coop, hypot(X, Y), N, &h, &dh), FL_OK);
+        Fx += h * X;
+        Fy += h * Y;
+    }
+    assert_true(fabs(Fy - Qy) <= 1e-9 * 3000 && fabs(Fx - Qpsi) <= 1e-9 * 3000);
+    assert_true(s.h1 < 0.999);   /* the saturation took part */
+    creep_free(lin);
+    creep_free(coop);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -255,6 +335,8 @@ int main(void)
         cmocka_unit_test(test_hertz_ellipse),
         cmocka_unit_test(test_hertz_errors),
         cmocka_unit_test(test_contact),
+        cmocka_unit_test(test_equal_coefficients_match_isotropic),
+        cmocka_unit_test(test_kalker_coefficients_in_solve),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
