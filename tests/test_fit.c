@@ -12,6 +12,7 @@
 #include "model/profile.h"
 #include "model/profile_io.h"
 #include "model/status.h"
+#include "s1002.h"
 
 static double horner(const double *c, int deg, double x)
 {
@@ -174,6 +175,30 @@ static void test_flange_point_s1002(void **state)
     profile_data_free(&d);
 }
 
+
+/* S1002's tread, section B of the standard (S from -26 to 32.16 mm, i.e.
+ * u = -S from -32.16 to 26), is a polynomial of degree 8: fitted at
+ * degree 8 from the .prw points it is recovered to the file's rounding
+ * (the points agree with the standard to 2e-6 mm; 3e-6 allowed between the
+ * points), while degree 6 leaves more than 1e-3 mm. */
+static void test_s1002_tread_degree8(void **state)
+{
+    profile_read_opts_t o;
+    profile_data_t d;
+    double c[9], u0, h;
+    fit_stats_t st;
+    profile_read_defaults(&o);
+    o.flip = 1;
+    assert_int_equal(profile_read("data/s1002-wheel-mbench-v3.prw", 0, &o, &d), FL_OK);
+    assert_int_equal(fit_points(d.u, d.g, d.n, 8, -31, 25, c, &u0, &h, &st), FL_OK);
+    assert_true(st.npts > 100 && st.maxres < 2e-6);
+    for (double u = -31; u <= 25; u += 0.05)
+        assert_true(fabs(horner(c, 8, (u - u0) / h) - s1002_F(-u)) < 3e-6);
+    assert_int_equal(fit_points(d.u, d.g, d.n, 6, -31, 25, c, &u0, &h, &st), FL_OK);
+    assert_true(st.maxres > 1e-3);
+    profile_data_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -185,6 +210,7 @@ int main(void)
         cmocka_unit_test(test_fit_profile_poly),
         cmocka_unit_test(test_flange_point_poly),
         cmocka_unit_test(test_flange_point_s1002),
+        cmocka_unit_test(test_s1002_tread_degree8),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
