@@ -33,6 +33,21 @@ extern volatile sig_atomic_t l_interrupted;
 void l_callback_enter(lua_State *L);
 lua_State *l_callback_state(void);
 
+/* Calling Lua functions from core callbacks (l_callback.c).  The owner
+ * keeps the function alive (a user value) and registers it under a stable
+ * C address, its key; l_callback_call runs it in l_callback_state() under
+ * lua_pcall with nargs numbers and expects nres finite numbers back.  On
+ * any failure it stores a message naming `what` and returns FL_ECALLBACK;
+ * l_callback_message() then gives that text (for simulate, steady...). */
+void l_callback_register(lua_State *L, const void *key, int idx);
+int l_callback_call(const void *key, const char *what, const double *args,
+                    int nargs, double *res, int nres);
+void l_callback_fail(const char *fmt, ...);
+const char *l_callback_message(void);
+/* Raise the error for a core status: the callback's message for
+ * FL_ECALLBACK, else "fn: <fl_strerror> <where>". */
+int l_status_error(lua_State *L, const char *fn, int status, const char *where);
+
 /* Submodule openers: each adds its fields to the table on top of the stack
  * (the flange table) and leaves the stack as it found it. */
 void l_profile_open(lua_State *L);   /* flange.profile.{conical,poly,lua} */

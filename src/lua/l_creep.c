@@ -1,7 +1,249 @@
-/* Placeholder: replaced by the module's own implementation. */
-#include "lua/l_common.h"
+/* flange.creep.{linear, cooperrider, polach, lua} and the flange.Creep
+ * type. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
 
-void l_creep_open(lua_State *L) { (void)L; }
+#include "lua/l_common.h"
+#include "model/status.h"
+
+/* A pointer to the law (NULL once freed); a Lua law keeps its function in
+ * user value 1. */
+static creep_t **new_creep_ud(lua_State *L, enum creep_kind kind, const char *fn)
+{
+    creep_t **pp = lua_newuserdatauv(L, sizeof *pp, 1);
+    *pp = NULL;
+    luaL_setmetatable(L, L_CREEP_MT);
+    if (!(*pp = creep_new(kind)))
+        luaL_error(L, "%s: out of memory", fn);
+    return pp;
+}
 
 creep_t *l_creep_check(lua_State *L, int idx, const char *fn, const char *field)
-{ (void)idx; luaL_error(L, "%s: field %s: creep laws are not implemented yet", fn, field); return NULL; }
+{
+    creep_t **pp = luaL_testudata(L, idx, L_CREEP_MT);
+    if (!pp || !*pp)
+        l_field_error(L, fn, field, "a creep law (flange.creep.*)", idx);
+    return *pp;
+}
+
+static int l_creep_gc(lua_State *L)
+{
+    creep_t **pp = luaL_checkudata(L, 1, L_CREEP_MT);
+    creep_free(*pp);
+    *pp = NULL;
+    return 0;
+}
+
+/* ---- constructors ---- */
+
+/* f, or fx and fy together */
+static void get_coefficients(lua_State *L, const char *fn, creep_t *law)
+{
+    int has_f = lua_getfield(L, 1, "f") != LUA_TNIL;
+    int has_fx = lua_getfield(L, 1, "fx") != LUA_TNIL;
+    int has_fy = lua_getfield(L, 1, "fy") != LUA_TNIL;
+    lua_pop(L, 3);
+    if (has_f && (has_fx || has_fy))
+        luaL_error(L, "%s: give either 'f' or both 'fx' and 'fy', not both", fn);
+    if (has_fx || has_fy) {
+        law->fx = l_get_number(L, 1, fn, "fx", L_REQUIRED | L_POSITIVE, 0);
+        law->fy = l_get_number(L, 1, fn, "fy", L_REQUIRED | L_POSITIVE, 0);
+    } else {
+        law->fx = law->fy = l_get_number(L, 1, fn, "f", L_REQUIRED | L_POSITIVE, 0);
+    }
+}
+
+static void get_eps(lua_State *L, const char *fn, creep_t *law)
+{
+    law->eps = l_get_number(L, 1, fn, "eps", L_POSITIVE, CREEP_EPS_DEFAULT);
+    if (!(law->eps < 1)) {
+        lua_getfield(L, 1, "eps");
+        l_field_error(L, fn, "eps", "a positive number below 1", -1);
+    }
+}
+
+static int l_creep_linear(lua_State *L)
+{
+    static const char *const fields[] = { "f", "fx", "fy", NULL };
+    const char *fn = "flange.creep.linear";
+    creep_t **pp;
+    l_check_table(L, 1, fn, NULL);
+    l_check_fields(L, 1, fn, fields, 0);
+    pp = new_creep_ud(L, CREEP_LINEAR, fn);
+    get_coefficients(L, fn, *pp);
+    return 1;
+}
+
+static int l_creep_cooperrider(lua_State *L)
+{
+    static const char *const fields[] = { "f", "fx", "fy", "mu", "eps", NULL };
+    const char *fn = "flange.creep.cooperrider";
+    creep_t **pp;
+    l_check_table(L, 1, fn, NULL);
+    l_check_fields(L, 1, fn, fields, 0);
+    pp = new_creep_ud(L, CREEP_COOPERRIDER, fn);
+    get_coefficients(L, fn, *pp);
+    (*pp)->mu = l_get_number(L, 1, fn, "mu", L_REQUIRED | L_POSITIVE, 0);
+    get_eps(L, fn, *pp);
+    return 1;
+}
+
+static int l_creep_polach(lua_State *L)
+{
+    static const char *const fields[] = { "f", "fx", "fy", "mu", "kA", "kS", "eps", NULL };
+    const char *fn = "flange.creep.polach";
+    creep_t **pp, *law;
+    l_check_table(L, 1, fn, NULL);
+    l_check_fields(L, 1, fn, fields, 0);
+    pp = new_creep_ud(L, CREEP_POLACH, fn);
+    law = *pp;
+    get_coefficients(L, fn, law);
+    law->mu = l_get_number(L, 1, fn, "mu", L_REQUIRED | L_POSITIVE, 0);
+    law->kA = l_get_number(L, 1, fn, "kA", L_NONNEG, 1);
+    law->kS = l_get_number(L, 1, fn, "kS", L_NONNEG, 1);
+    if (!(law->kA + law->kS > 0))
+        return luaL_error(L, "%s: fields 'kA' and 'kS' cannot both be 0", fn);
+    get_eps(L, fn, law);
+    return 1;
+}
+
+static int lua_creep_fn(void *ctx, double v, double N, double *F, double *dF)
+{
+    char what[80];
+    double args[2] = { v, N }, res[2];
+    int st;
+    snprintf(what, sizeof what, "flange.creep.lua at v = %.9g, N = %.9g", v, N);
+    st = l_callback_call(ctx, what, args, 2, res, 2);
+    *F = res[0];
+    *dF = res[1];
+    return st;
+}
+
+static int l_creep_lua(lua_State *L)
+{
+    creep_t **pp;
+    if (lua_type(L, 1) != LUA_TFUNCTION)
+        return luaL_error(L, "flange.creep.lua: argument must be a function(v, N) "
+                          "returning F, dFdv, got %s", l_typename(L, 1));
+    pp = new_creep_ud(L, CREEP_CALLBACK, "flange.creep.lua");
+    lua_pushvalue(L, 1);
+    lua_setiuservalue(L, -2, 1);
+    l_callback_register(L, pp, 1);
+    (*pp)->fn = lua_creep_fn;
+    (*pp)->ctx = pp;
+    (*pp)->fx = (*pp)->fy = 1;
+    return 1;
+}
+
+/* ---- methods ---- */
+
+static const char *kind_name(const creep_t *law)
+{
+    switch (law->kind) {
+    case CREEP_LINEAR: return "linear";
+    case CREEP_COOPERRIDER: return "cooperrider";
+    case CREEP_POLACH: return "polach";
+    case CREEP_CALLBACK: return "lua";
+    }
+    return "?";
+}
+
+static int l_creep_force(lua_State *L)
+{
+    const char *fn = "Creep:force";
+    const creep_t *law = l_creep_check(L, 1, fn, "self");
+    double v, N, F, dF;
+    int st;
+    if (lua_type(L, 2) != LUA_TNUMBER || !((v = lua_tonumber(L, 2)) >= 0) || !isfinite(v))
+        return luaL_error(L, "%s: argument 'v' must be a non-negative number, got %s",
+                          fn, lua_type(L, 2) == LUA_TNUMBER ? lua_tostring(L, 2) : l_typename(L, 2));
+    if (lua_type(L, 3) != LUA_TNUMBER || !((N = lua_tonumber(L, 3)) > 0) || !isfinite(N))
+        return luaL_error(L, "%s: argument 'N' must be a positive number, got %s",
+                          fn, lua_type(L, 3) == LUA_TNUMBER ? lua_tostring(L, 3) : l_typename(L, 3));
+    l_callback_enter(L);
+    st = creep_force(law, v, N, &F, &dF);
+    if (st != FL_OK) return l_status_error(L, fn, st, NULL);
+    lua_pushnumber(L, F);
+    lua_pushnumber(L, dF);
+    return 2;
+}
+
+static int l_creep_tostring(lua_State *L)
+{
+    const creep_t *law = l_creep_check(L, 1, "Creep:__tostring", "self");
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    lua_pushfstring(L, "flange.Creep: %s", kind_name(law));
+    luaL_addvalue(&b);
+    if (law->kind != CREEP_CALLBACK) {
+        if (law->fx == law->fy) lua_pushfstring(L, ", f = %f", law->fx);
+        else lua_pushfstring(L, ", fx = %f, fy = %f", law->fx, law->fy);
+        luaL_addvalue(&b);
+    }
+    if (creep_saturates(law)) {
+        lua_pushfstring(L, ", mu = %f", law->mu);
+        luaL_addvalue(&b);
+        if (law->kind == CREEP_POLACH) {
+            lua_pushfstring(L, ", kA = %f, kS = %f", law->kA, law->kS);
+            luaL_addvalue(&b);
+        }
+        lua_pushfstring(L, ", eps = %f", law->eps);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    return 1;
+}
+
+/* Fields after methods: kind, f (equal coefficients), fx, fy, mu, eps,
+ * kA, kS where the law has them. */
+static int l_creep_index(lua_State *L)
+{
+    const creep_t *law = l_creep_check(L, 1, "Creep", "self");
+    const char *k;
+    int sat = creep_saturates(law), coef = law->kind != CREEP_CALLBACK;
+    lua_getmetatable(L, 1);
+    lua_getfield(L, -1, "methods");
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, -2) != LUA_TNIL) return 1;
+    if (lua_type(L, 2) != LUA_TSTRING) return 0;
+    k = lua_tostring(L, 2);
+    if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name(law));
+    else if (strcmp(k, "f") == 0 && coef && law->fx == law->fy) lua_pushnumber(L, law->fx);
+    else if (strcmp(k, "fx") == 0 && coef) lua_pushnumber(L, law->fx);
+    else if (strcmp(k, "fy") == 0 && coef) lua_pushnumber(L, law->fy);
+    else if (strcmp(k, "mu") == 0 && sat) lua_pushnumber(L, law->mu);
+    else if (strcmp(k, "eps") == 0 && sat) lua_pushnumber(L, law->eps);
+    else if (strcmp(k, "kA") == 0 && law->kind == CREEP_POLACH) lua_pushnumber(L, law->kA);
+    else if (strcmp(k, "kS") == 0 && law->kind == CREEP_POLACH) lua_pushnumber(L, law->kS);
+    else lua_pushnil(L);
+    return 1;
+}
+
+void l_creep_open(lua_State *L)
+{
+    static const luaL_Reg methods[] = { { "force", l_creep_force }, { NULL, NULL } };
+    static const luaL_Reg ctors[] = {
+        { "linear", l_creep_linear }, { "cooperrider", l_creep_cooperrider },
+        { "polach", l_creep_polach }, { "lua", l_creep_lua }, { NULL, NULL }
+    };
+    if (luaL_newmetatable(L, L_CREEP_MT)) {
+        luaL_newlib(L, methods);
+        lua_setfield(L, -2, "methods");
+        lua_pushcfunction(L, l_creep_index);
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, l_creep_tostring);
+        lua_setfield(L, -2, "__tostring");
+        lua_pushcfunction(L, l_creep_gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, -1, "creep") != LUA_TTABLE) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+        lua_pushvalue(L, -1);
+        lua_setfield(L, -3, "creep");
+    }
+    luaL_setfuncs(L, ctors, 0);
+    lua_pop(L, 1);
+}

@@ -1,8 +1,285 @@
-/* Placeholder: replaced by the module's own implementation. */
-#include "lua/l_common.h"
+/* flange.profile.{conical, poly, lua} and the flange.Profile type.  Table
+ * profiles (flange.profile.table, load, fit) are made by l_measure.c and
+ * handed over with l_profile_push. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
-void l_profile_open(lua_State *L) { (void)L; }
+#include "lua/l_common.h"
+#include "model/status.h"
+
+/* The userdata is a pointer to the profile (NULL once freed); a Lua
+ * profile keeps its function in user value 1. */
+static profile_t **new_profile_ud(lua_State *L)
+{
+    profile_t **pp = lua_newuserdatauv(L, sizeof *pp, 1);
+    *pp = NULL;
+    luaL_setmetatable(L, L_PROFILE_MT);
+    return pp;
+}
+
+void l_profile_push(lua_State *L, profile_t *p)
+{
+    profile_t **pp;
+    if (!lua_checkstack(L, 4)) {
+        profile_free(p);
+        luaL_error(L, "flange.profile: Lua stack overflow");
+    }
+    pp = new_profile_ud(L);
+    *pp = p;
+}
 
 profile_t *l_profile_check(lua_State *L, int idx, const char *fn, const char *field)
-{ (void)idx; luaL_error(L, "%s: field %s: profiles are not implemented yet", fn, field); return NULL; }
-void l_profile_push(lua_State *L, profile_t *p) { (void)p; luaL_error(L, "profiles are not implemented yet"); }
+{
+    profile_t **pp = luaL_testudata(L, idx, L_PROFILE_MT);
+    if (!pp || !*pp)
+        l_field_error(L, fn, field, "a profile (flange.profile.*)", idx);
+    return *pp;
+}
+
+static int l_profile_gc(lua_State *L)
+{
+    profile_t **pp = luaL_checkudata(L, 1, L_PROFILE_MT);
+    profile_free(*pp);
+    *pp = NULL;
+    return 0;
+}
+
+/* ---- constructors ---- */
+
+static double arg_number(lua_State *L, int idx, const char *fn, const char *name)
+{
+    if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(lua_tonumber(L, idx)))
+        luaL_error(L, "%s: argument '%s' must be a finite number, got %s", fn, name,
+                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
+    return lua_tonumber(L, idx);
+}
+
+static int l_profile_conical(lua_State *L)
+{
+    double alpha = arg_number(L, 1, "flange.profile.conical", "alpha");
+    profile_t **pp = new_profile_ud(L);
+    if (!(*pp = profile_conical(alpha)))
+        return luaL_error(L, "flange.profile.conical: out of memory");
+    return 1;
+}
+
+static int l_profile_poly(lua_State *L)
+{
+    const char *fn = "flange.profile.poly";
+    static const char *const none[] = { NULL };
+    lua_Integer n, count = 0;
+    profile_t **pp;
+    double *c;
+    l_check_table(L, 1, fn, "coefficients {c0, c1, ...}");
+    l_check_fields(L, 1, fn, none, 1);
+    n = (lua_Integer)lua_rawlen(L, 1);
+    lua_pushnil(L);
+    while (lua_next(L, 1)) { count++; lua_pop(L, 1); }
+    if (n < 1 || count != n)
+        return luaL_error(L, "%s: expected an array of coefficients {c0, c1, ...} "
+                          "without holes, got %d entries", fn, (int)count);
+    /* the coefficients live in a userdata until copied, so an error frees them */
+    c = lua_newuserdatauv(L, (size_t)n * sizeof *c, 0);
+    for (lua_Integer k = 1; k <= n; k++) {
+        lua_rawgeti(L, 1, k);
+        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+            return luaL_error(L, "%s: coefficient %d (c%d) must be a finite number, got %s",
+                              fn, (int)k, (int)k - 1, lua_type(L, -1) == LUA_TNUMBER ?
+                              lua_tostring(L, -1) : l_typename(L, -1));
+        c[k - 1] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+    pp = new_profile_ud(L);
+    if (!(*pp = profile_poly(c, (size_t)n)))
+        return luaL_error(L, "%s: out of memory", fn);
+    return 1;
+}
+
+static int lua_profile_fn(void *ctx, double u, double *g, double *dg)
+{
+    char what[64];
+    double res[2];
+    int st;
+    snprintf(what, sizeof what, "flange.profile.lua at u = %.9g", u);
+    st = l_callback_call(ctx, what, &u, 1, res, 2);
+    *g = res[0];
+    *dg = res[1];
+    return st;
+}
+
+static int l_profile_lua(lua_State *L)
+{
+    profile_t **pp;
+    if (lua_type(L, 1) != LUA_TFUNCTION)
+        return luaL_error(L, "flange.profile.lua: argument must be a function(u) "
+                          "returning g, slope, got %s", l_typename(L, 1));
+    pp = new_profile_ud(L);
+    lua_pushvalue(L, 1);
+    lua_setiuservalue(L, -2, 1);
+    l_callback_register(L, pp, 1);
+    if (!(*pp = profile_callback(lua_profile_fn, pp)))
+        return luaL_error(L, "flange.profile.lua: out of memory");
+    return 1;
+}
+
+/* ---- methods ---- */
+
+static const char *kind_name(const profile_t *p)
+{
+    switch (p->kind) {
+    case PROFILE_CONICAL: return "conical";
+    case PROFILE_POLY: return "poly";
+    case PROFILE_TABLE: return "table";
+    case PROFILE_CALLBACK: return "lua";
+    }
+    return "?";
+}
+
+/* g or g' at one u, raising the standard errors. */
+static double eval_one(lua_State *L, const profile_t *p, double u, int slope,
+                       const char *fn)
+{
+    double g, dg;
+    int st = profile_eval(p, u, &g, &dg);
+    if (st == FL_EOFFPROFILE)
+        luaL_error(L, "%s: u = %f is off the profile (it covers [%f, %f])",
+                   fn, u, p->umin, p->umax);
+    if (st != FL_OK) {
+        char where[48];
+        snprintf(where, sizeof where, "at u = %.9g", u);
+        l_status_error(L, fn, st, where);
+    }
+    return slope ? dg : g;
+}
+
+/* p:g(u) and p:slope(u): a number, or a table of numbers for a table. */
+static int eval_method(lua_State *L, int slope, const char *fn)
+{
+    const profile_t *p = l_profile_check(L, 1, fn, "self");
+    l_callback_enter(L);
+    if (lua_type(L, 2) == LUA_TTABLE) {
+        lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
+        lua_createtable(L, (int)n, 0);
+        for (lua_Integer k = 1; k <= n; k++) {
+            if (lua_rawgeti(L, 2, k) != LUA_TNUMBER)
+                return luaL_error(L, "%s: u[%d] must be a number, got %s", fn,
+                                  (int)k, l_typename(L, -1));
+            lua_pushnumber(L, eval_one(L, p, lua_tonumber(L, -1), slope, fn));
+            lua_rawseti(L, -3, k);
+            lua_pop(L, 1);
+        }
+        return 1;
+    }
+    if (lua_type(L, 2) != LUA_TNUMBER)
+        return luaL_error(L, "%s: argument 'u' must be a number or a table of "
+                          "numbers, got %s", fn, l_typename(L, 2));
+    lua_pushnumber(L, eval_one(L, p, lua_tonumber(L, 2), slope, fn));
+    return 1;
+}
+
+static int l_profile_g(lua_State *L) { return eval_method(L, 0, "Profile:g"); }
+static int l_profile_slope(lua_State *L) { return eval_method(L, 1, "Profile:slope"); }
+
+static int l_profile_range(lua_State *L)
+{
+    const profile_t *p = l_profile_check(L, 1, "Profile:range", "self");
+    lua_pushnumber(L, p->umin);
+    lua_pushnumber(L, p->umax);
+    return 2;
+}
+
+static int l_profile_coeffs(lua_State *L)
+{
+    const profile_t *p = l_profile_check(L, 1, "Profile:coeffs", "self");
+    if (p->kind != PROFILE_POLY)
+        return luaL_error(L, "Profile:coeffs: a %s profile has no coefficients "
+                          "(only flange.profile.poly and fits do)", kind_name(p));
+    lua_createtable(L, (int)p->n, 0);
+    for (size_t k = 0; k < p->n; k++) {
+        lua_pushnumber(L, p->c[k]);
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+    }
+    lua_pushnumber(L, p->u0);
+    lua_pushnumber(L, p->uscale);
+    return 3;
+}
+
+static int l_profile_tostring(lua_State *L)
+{
+    const profile_t *p = l_profile_check(L, 1, "Profile:__tostring", "self");
+    switch (p->kind) {
+    case PROFILE_CONICAL:
+        lua_pushfstring(L, "flange.Profile: conical, alpha = %f", p->alpha);
+        break;
+    case PROFILE_POLY:
+        if (p->u0 != 0 || p->uscale != 1)
+            lua_pushfstring(L, "flange.Profile: polynomial of degree %d in "
+                            "x = (u - %f)/%f", (int)p->n - 1, p->u0, p->uscale);
+        else
+            lua_pushfstring(L, "flange.Profile: polynomial of degree %d", (int)p->n - 1);
+        break;
+    case PROFILE_TABLE:
+        lua_pushfstring(L, "flange.Profile: table of %d points", (int)p->npts);
+        break;
+    case PROFILE_CALLBACK:
+        lua_pushliteral(L, "flange.Profile: Lua function");
+        break;
+    }
+    if (isfinite(p->umin) || isfinite(p->umax)) {
+        lua_pushfstring(L, " on [%f, %f]", p->umin, p->umax);
+        lua_concat(L, 2);
+    }
+    return 1;
+}
+
+/* Fields after methods: kind, and alpha or degree where they apply. */
+static int l_profile_index(lua_State *L)
+{
+    const profile_t *p = l_profile_check(L, 1, "Profile", "self");
+    const char *k;
+    lua_getmetatable(L, 1);
+    lua_getfield(L, -1, "methods");
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, -2) != LUA_TNIL) return 1;
+    k = lua_tostring(L, 2);
+    if (!k || lua_type(L, 2) != LUA_TSTRING) return 0;
+    if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name(p));
+    else if (strcmp(k, "alpha") == 0 && p->kind == PROFILE_CONICAL) lua_pushnumber(L, p->alpha);
+    else if (strcmp(k, "degree") == 0 && p->kind == PROFILE_POLY) lua_pushinteger(L, (lua_Integer)p->n - 1);
+    else lua_pushnil(L);
+    return 1;
+}
+
+void l_profile_open(lua_State *L)
+{
+    static const luaL_Reg methods[] = {
+        { "g", l_profile_g }, { "slope", l_profile_slope },
+        { "range", l_profile_range }, { "coeffs", l_profile_coeffs },
+        { NULL, NULL }
+    };
+    static const luaL_Reg ctors[] = {
+        { "conical", l_profile_conical }, { "poly", l_profile_poly },
+        { "lua", l_profile_lua }, { NULL, NULL }
+    };
+    if (luaL_newmetatable(L, L_PROFILE_MT)) {
+        luaL_newlib(L, methods);
+        lua_setfield(L, -2, "methods");
+        lua_pushcfunction(L, l_profile_index);
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, l_profile_tostring);
+        lua_setfield(L, -2, "__tostring");
+        lua_pushcfunction(L, l_profile_gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, -1, "profile") != LUA_TTABLE) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+        lua_pushvalue(L, -1);
+        lua_setfield(L, -3, "profile");
+    }
+    luaL_setfuncs(L, ctors, 0);
+    lua_pop(L, 1);
+}

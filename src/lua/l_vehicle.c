@@ -1,7 +1,374 @@
-/* Placeholder: replaced by the module's own implementation. */
-#include "lua/l_common.h"
+/* flange.wheelset and flange.truck: the flange.Wheelset and flange.Truck
+ * types, both usable wherever a vehicle is expected (l_vehicle_check). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
 
-void l_vehicle_open(lua_State *L) { (void)L; }
+#include "lua/l_common.h"
+#include "model/status.h"
+
+/* A wheelset is also a one-axle vehicle.  User values: 1 the profile,
+ * 2 the creep law, so that they live as long as the wheelset. */
+typedef struct l_wheelset {
+    wheelset_t ws;
+    vehicle_t veh;
+} l_wheelset_t;
+
+/* User values: 1 the front wheelset, 2 the rear one. */
+typedef struct l_truck {
+    vehicle_t veh;
+} l_truck_t;
+
+#define MAX_CHANNELS 64
 
 const vehicle_t *l_vehicle_check(lua_State *L, int idx, const char *fn, const char *field)
-{ (void)idx; luaL_error(L, "%s: field %s: vehicles are not implemented yet", fn, field); return NULL; }
+{
+    l_wheelset_t *w = luaL_testudata(L, idx, L_WHEELSET_MT);
+    l_truck_t *t;
+    if (w) return &w->veh;
+    if ((t = luaL_testudata(L, idx, L_TRUCK_MT))) return &t->veh;
+    l_field_error(L, fn, field, "a vehicle (flange.wheelset{...} or flange.truck{...})", idx);
+    return NULL;
+}
+
+static l_wheelset_t *check_wheelset(lua_State *L, int idx, const char *fn, const char *field)
+{
+    l_wheelset_t *w = luaL_testudata(L, idx, L_WHEELSET_MT);
+    if (!w) l_field_error(L, fn, field, "a wheelset (flange.wheelset{...})", idx);
+    return w;
+}
+
+static double get_psi_max(lua_State *L, const char *fn)
+{
+    double p = l_get_number(L, 1, fn, "psi_max", L_POSITIVE, VEHICLE_PSI_MAX_DEFAULT);
+    if (!(p < 1)) {
+        lua_getfield(L, 1, "psi_max");
+        l_field_error(L, fn, "psi_max", "a positive angle below 1 rad", -1);
+    }
+    return p;
+}
+
+/* ---- constructors ---- */
+
+static int l_wheelset_new(lua_State *L)
+{
+    static const char *const fields[] = { "r", "l", "W", "profile", "creep", "delta0",
+                                          "psi_max", "P", NULL };
+    const char *fn = "flange.wheelset";
+    l_wheelset_t *w;
+    double g, dg;
+    int st;
+    l_check_table(L, 1, fn, NULL);
+    l_check_fields(L, 1, fn, fields, 0);
+    w = lua_newuserdatauv(L, sizeof *w, 2);
+    memset(w, 0, sizeof *w);
+    w->ws.r = l_get_number(L, 1, fn, "r", L_REQUIRED | L_POSITIVE, 0);
+    w->ws.l = l_get_number(L, 1, fn, "l", L_REQUIRED | L_POSITIVE, 0);
+    w->ws.W = l_get_number(L, 1, fn, "W", L_REQUIRED | L_POSITIVE, 0);
+    w->ws.delta0 = l_get_number(L, 1, fn, "delta0", 0, 0);
+    lua_getfield(L, 1, "profile");
+    w->ws.profile = l_profile_check(L, -1, fn, "profile");
+    lua_setiuservalue(L, -2, 1);
+    lua_getfield(L, 1, "creep");
+    w->ws.creep = l_creep_check(L, -1, fn, "creep");
+    lua_setiuservalue(L, -2, 2);
+    w->veh.naxles = 1;
+    w->veh.ws[0] = &w->ws;
+    w->veh.P = l_get_number(L, 1, fn, "P", 0, 0);
+    w->veh.psi_max = get_psi_max(L, fn);
+    luaL_setmetatable(L, L_WHEELSET_MT);
+    /* the neutral point must be on the profile */
+    l_callback_enter(L);
+    st = profile_eval(w->ws.profile, w->ws.delta0, &g, &dg);
+    if (st == FL_EOFFPROFILE)
+        return luaL_error(L, "%s: field 'delta0' = %f is off the profile", fn, w->ws.delta0);
+    if (st != FL_OK) return l_status_error(L, fn, st, "at delta0");
+    return 1;
+}
+
+static int l_truck_new(lua_State *L)
+{
+    static const char *const fields[] = { "wheelset", "front", "rear", "a", "kL", "kR",
+                                          "P", "psi_max", NULL };
+    const char *fn = "flange.truck";
+    l_truck_t *t;
+    l_wheelset_t *front, *rear;
+    int has_ws, has_f, has_r;
+    l_check_table(L, 1, fn, NULL);
+    l_check_fields(L, 1, fn, fields, 0);
+    has_ws = lua_getfield(L, 1, "wheelset") != LUA_TNIL;
+    has_f = lua_getfield(L, 1, "front") != LUA_TNIL;
+    has_r = lua_getfield(L, 1, "rear") != LUA_TNIL;
+    lua_pop(L, 3);
+    if (has_ws && (has_f || has_r))
+        return luaL_error(L, "%s: give either 'wheelset' or both 'front' and 'rear', not both", fn);
+    t = lua_newuserdatauv(L, sizeof *t, 2);
+    memset(t, 0, sizeof *t);
+    if (has_f || has_r) {
+        lua_getfield(L, 1, "front");
+        front = check_wheelset(L, -1, fn, "front");
+        lua_setiuservalue(L, -2, 1);
+        lua_getfield(L, 1, "rear");
+        rear = check_wheelset(L, -1, fn, "rear");
+        lua_setiuservalue(L, -2, 2);
+    } else {
+        lua_getfield(L, 1, "wheelset");
+        front = rear = check_wheelset(L, -1, fn, "wheelset");
+        lua_pushvalue(L, -1);
+        lua_setiuservalue(L, -3, 1);
+        lua_setiuservalue(L, -2, 2);
+    }
+    t->veh.naxles = 2;
+    t->veh.ws[0] = &front->ws;
+    t->veh.ws[1] = &rear->ws;
+    t->veh.a = l_get_number(L, 1, fn, "a", L_REQUIRED | L_POSITIVE, 0);
+    t->veh.kL = l_get_number(L, 1, fn, "kL", L_REQUIRED | L_NONNEG, 0);
+    t->veh.kR = l_get_number(L, 1, fn, "kR", L_REQUIRED | L_NONNEG, 0);
+    t->veh.P = l_get_number(L, 1, fn, "P", 0, 0);
+    t->veh.psi_max = get_psi_max(L, fn);
+    luaL_setmetatable(L, L_TRUCK_MT);
+    return 1;
+}
+
+/* ---- wheelset methods ---- */
+
+static double arg_number(lua_State *L, int idx, const char *fn, const char *name, double def)
+{
+    if (lua_isnoneornil(L, idx) && !isnan(def)) return def;
+    if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(lua_tonumber(L, idx)))
+        luaL_error(L, "%s: argument '%s' must be a finite number, got %s", fn, name,
+                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
+    return lua_tonumber(L, idx);
+}
+
+static void geometry_or_error(lua_State *L, const wheelset_t *ws, double y, double psi,
+                              const char *fn, ws_geom_t *g)
+{
+    int st;
+    l_callback_enter(L);
+    st = wheelset_geometry(ws, y, psi, g);
+    if (st != FL_OK) {
+        char where[48];
+        snprintf(where, sizeof where, "at y = %.9g", y);
+        l_status_error(L, fn, st, where);
+    }
+}
+
+static int l_wheelset_geometry(lua_State *L)
+{
+    const char *fn = "Wheelset:geometry";
+    l_wheelset_t *w = check_wheelset(L, 1, fn, "self");
+    double y = arg_number(L, 2, fn, "y", NAN), psi = arg_number(L, 3, fn, "psi", 0);
+    ws_geom_t g;
+    geometry_or_error(L, &w->ws, y, psi, fn, &g);
+    lua_createtable(L, 0, 8);
+#define SET(f) (lua_pushnumber(L, g.f), lua_setfield(L, -2, #f))
+    SET(r1); SET(r2); SET(t1); SET(t2); SET(N1); SET(N2); SET(Fg); SET(Mg);
+#undef SET
+    return 1;
+}
+
+/* MODEL sec. 7: the radius on which y is the steady tracking position. */
+static double tracking_radius(lua_State *L, const l_wheelset_t *w, double y, const char *fn)
+{
+    ws_geom_t g;
+    geometry_or_error(L, &w->ws, y, 0, fn, &g);
+    if (g.r1 == g.r2) return copysign(HUGE_VAL, y);
+    return 2 * w->ws.r * w->ws.l / (g.r1 - g.r2);
+}
+
+static int l_wheelset_tracking_radius(lua_State *L)
+{
+    const char *fn = "Wheelset:tracking_radius";
+    l_wheelset_t *w = check_wheelset(L, 1, fn, "self");
+    if (lua_type(L, 2) == LUA_TTABLE) {
+        lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
+        lua_createtable(L, (int)n, 0);
+        for (lua_Integer k = 1; k <= n; k++) {
+            lua_rawgeti(L, 2, k);
+            if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+                return luaL_error(L, "%s: y[%d] must be a finite number, got %s", fn,
+                                  (int)k, l_typename(L, -1));
+            lua_pushnumber(L, tracking_radius(L, w, lua_tonumber(L, -1), fn));
+            lua_rawseti(L, -3, k);
+            lua_pop(L, 1);
+        }
+        return 1;
+    }
+    lua_pushnumber(L, tracking_radius(L, w, arg_number(L, 2, fn, "y", NAN), fn));
+    return 1;
+}
+
+/* ---- methods of both ---- */
+
+/* v:channels(): the names of the output channels, in order */
+static int l_vehicle_channels(lua_State *L)
+{
+    const vehicle_t *v = l_vehicle_check(L, 1, "Vehicle:channels", "self");
+    size_t n = vehicle_nchannels(v);
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; i++) {
+        lua_pushstring(L, vehicle_channel_name(v, i));
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+/* v:evaluate(track, s, {y1 =, psi1 =, y2 =, psi2 =}): every channel and
+ * the rates dy1 dpsi1 ... at one state. */
+static int l_vehicle_evaluate(lua_State *L)
+{
+    static const char *const fields1[] = { "y1", "psi1", NULL };
+    static const char *const fields2[] = { "y1", "psi1", "y2", "psi2", NULL };
+    static const char *const rate_names[] = { "dy1", "dpsi1", "dy2", "dpsi2" };
+    const char *fn = luaL_testudata(L, 1, L_TRUCK_MT) ? "Truck:evaluate" : "Wheelset:evaluate";
+    const vehicle_t *v = l_vehicle_check(L, 1, fn, "self");
+    const track_t *trk = l_track_check(L, 2, fn, "track");
+    double s = arg_number(L, 3, fn, "s", NAN), x[4], row[MAX_CHANNELS];
+    const char *const *names = v->naxles == 1 ? fields1 : fields2;
+    vehicle_state_t st;
+    size_t dim = vehicle_dim(v), n = vehicle_nchannels(v);
+    int status;
+    l_check_table(L, 4, fn, "state values {y1 =, psi1 =, ...}");
+    l_check_fields(L, 4, fn, names, 0);
+    for (size_t i = 0; i < dim; i++) x[i] = l_get_number(L, 4, fn, names[i], 0, 0);
+    memset(&st, 0, sizeof st);
+    l_callback_enter(L);
+    status = vehicle_evaluate(v, trk, s, x, &st);
+    if (status != FL_OK) {
+        char where[64];
+        if (st.failed_axle)
+            snprintf(where, sizeof where, "at s = %.9g (axle %d)", s, st.failed_axle);
+        else
+            snprintf(where, sizeof where, "at s = %.9g", s);
+        return l_status_error(L, fn, status, where);
+    }
+    vehicle_channels_fill(v, &st, row);
+    lua_createtable(L, 0, (int)(n + dim));
+    for (size_t i = 0; i < n; i++) {
+        lua_pushnumber(L, row[i]);
+        lua_setfield(L, -2, vehicle_channel_name(v, i));
+    }
+    for (int i = 0; i < v->naxles; i++) {
+        lua_pushnumber(L, st.ax[i].dy);
+        lua_setfield(L, -2, rate_names[2 * i]);
+        lua_pushnumber(L, st.ax[i].dpsi);
+        lua_setfield(L, -2, rate_names[2 * i + 1]);
+    }
+    return 1;
+}
+
+/* ---- fields and strings ---- */
+
+/* Push the method named at index 2, if there is one. */
+static int push_method(lua_State *L)
+{
+    lua_getmetatable(L, 1);
+    lua_getfield(L, -1, "methods");
+    lua_pushvalue(L, 2);
+    return lua_rawget(L, -2) != LUA_TNIL;
+}
+
+static int l_wheelset_index(lua_State *L)
+{
+    l_wheelset_t *w = check_wheelset(L, 1, "Wheelset", "self");
+    const char *k;
+    if (push_method(L)) return 1;
+    if (lua_type(L, 2) != LUA_TSTRING) return 0;
+    k = lua_tostring(L, 2);
+    if (strcmp(k, "r") == 0) lua_pushnumber(L, w->ws.r);
+    else if (strcmp(k, "l") == 0) lua_pushnumber(L, w->ws.l);
+    else if (strcmp(k, "W") == 0) lua_pushnumber(L, w->ws.W);
+    else if (strcmp(k, "delta0") == 0) lua_pushnumber(L, w->ws.delta0);
+    else if (strcmp(k, "P") == 0) lua_pushnumber(L, w->veh.P);
+    else if (strcmp(k, "psi_max") == 0) lua_pushnumber(L, w->veh.psi_max);
+    else if (strcmp(k, "naxles") == 0) lua_pushinteger(L, 1);
+    else if (strcmp(k, "profile") == 0) lua_getiuservalue(L, 1, 1);
+    else if (strcmp(k, "creep") == 0) lua_getiuservalue(L, 1, 2);
+    else lua_pushnil(L);
+    return 1;
+}
+
+static int l_truck_index(lua_State *L)
+{
+    l_truck_t *t = luaL_checkudata(L, 1, L_TRUCK_MT);
+    const char *k;
+    if (push_method(L)) return 1;
+    if (lua_type(L, 2) != LUA_TSTRING) return 0;
+    k = lua_tostring(L, 2);
+    if (strcmp(k, "a") == 0) lua_pushnumber(L, t->veh.a);
+    else if (strcmp(k, "kL") == 0) lua_pushnumber(L, t->veh.kL);
+    else if (strcmp(k, "kR") == 0) lua_pushnumber(L, t->veh.kR);
+    else if (strcmp(k, "P") == 0) lua_pushnumber(L, t->veh.P);
+    else if (strcmp(k, "psi_max") == 0) lua_pushnumber(L, t->veh.psi_max);
+    else if (strcmp(k, "naxles") == 0) lua_pushinteger(L, 2);
+    else if (strcmp(k, "front") == 0) lua_getiuservalue(L, 1, 1);
+    else if (strcmp(k, "rear") == 0) lua_getiuservalue(L, 1, 2);
+    else if (strcmp(k, "wheelset") == 0) {
+        if (t->veh.ws[0] == t->veh.ws[1]) lua_getiuservalue(L, 1, 1);
+        else lua_pushnil(L);
+    } else lua_pushnil(L);
+    return 1;
+}
+
+static int l_wheelset_tostring(lua_State *L)
+{
+    l_wheelset_t *w = check_wheelset(L, 1, "Wheelset:__tostring", "self");
+    lua_pushfstring(L, "flange.Wheelset: r = %f, l = %f, W = %f, delta0 = %f",
+                    w->ws.r, w->ws.l, w->ws.W, w->ws.delta0);
+    return 1;
+}
+
+static int l_truck_tostring(lua_State *L)
+{
+    l_truck_t *t = luaL_checkudata(L, 1, L_TRUCK_MT);
+    lua_pushfstring(L, "flange.Truck: a = %f, kL = %f, kR = %f, P = %f, %s",
+                    t->veh.a, t->veh.kL, t->veh.kR, t->veh.P,
+                    t->veh.ws[0] == t->veh.ws[1] ? "one wheelset type"
+                                                 : "different front and rear wheelsets");
+    return 1;
+}
+
+/* Nothing to free: the C parts live in the userdata itself. */
+static int l_vehicle_gc(lua_State *L)
+{
+    (void)L;
+    return 0;
+}
+
+static void new_type(lua_State *L, const char *mt, const luaL_Reg *methods,
+                     lua_CFunction index, lua_CFunction tostring)
+{
+    if (luaL_newmetatable(L, mt)) {
+        lua_newtable(L);
+        luaL_setfuncs(L, methods, 0);
+        lua_setfield(L, -2, "methods");
+        lua_pushcfunction(L, index);
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, tostring);
+        lua_setfield(L, -2, "__tostring");
+        lua_pushcfunction(L, l_vehicle_gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_pop(L, 1);
+}
+
+void l_vehicle_open(lua_State *L)
+{
+    static const luaL_Reg ws_methods[] = {
+        { "geometry", l_wheelset_geometry },
+        { "tracking_radius", l_wheelset_tracking_radius },
+        { "evaluate", l_vehicle_evaluate }, { "channels", l_vehicle_channels },
+        { NULL, NULL }
+    };
+    static const luaL_Reg truck_methods[] = {
+        { "evaluate", l_vehicle_evaluate }, { "channels", l_vehicle_channels },
+        { NULL, NULL }
+    };
+    new_type(L, L_WHEELSET_MT, ws_methods, l_wheelset_index, l_wheelset_tostring);
+    new_type(L, L_TRUCK_MT, truck_methods, l_truck_index, l_truck_tostring);
+    lua_pushcfunction(L, l_wheelset_new);
+    lua_setfield(L, -2, "wheelset");
+    lua_pushcfunction(L, l_truck_new);
+    lua_setfield(L, -2, "truck");
+}

@@ -1,0 +1,111 @@
+/* Lua functions called from the core (profiles, creep laws, frame forces).
+ *
+ * The owner (a userdata) keeps its function alive in a user value; the core
+ * only holds the owner's address, so the function is found again through a
+ * registry table with weak values keyed by that address.  A call runs under
+ * lua_pcall: an error, a wrong return or a NaN is stored here as a message
+ * and reported to the core as FL_ECALLBACK, so no Lua error ever unwinds
+ * through the core or GSL. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lua/l_common.h"
+#include "model/status.h"
+
+#define CALLBACKS_KEY "flange.callbacks"
+
+static char message[1024];
+
+const char *l_callback_message(void)
+{
+    return message[0] ? message : "a user callback failed";
+}
+
+void l_callback_fail(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, sizeof message, fmt, ap);
+    va_end(ap);
+}
+
+/* The weak table, created on first use. */
+static void push_table(lua_State *L)
+{
+    if (lua_getfield(L, LUA_REGISTRYINDEX, CALLBACKS_KEY) == LUA_TTABLE) return;
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_createtable(L, 0, 1);
+    lua_pushliteral(L, "v");
+    lua_setfield(L, -2, "__mode");
+    lua_setmetatable(L, -2);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, CALLBACKS_KEY);
+}
+
+void l_callback_register(lua_State *L, const void *key, int idx)
+{
+    idx = lua_absindex(L, idx);
+    push_table(L);
+    lua_pushvalue(L, idx);
+    lua_rawsetp(L, -2, key);
+    lua_pop(L, 1);
+}
+
+int l_callback_call(const void *key, const char *what, const double *args,
+                    int nargs, double *res, int nres)
+{
+    lua_State *L = l_callback_state();
+    int top, i;
+    if (!L) {
+        l_callback_fail("%s: no Lua state to call the function in", what);
+        return FL_ECALLBACK;
+    }
+    top = lua_gettop(L);
+    if (!lua_checkstack(L, nargs + nres + 3)) {
+        l_callback_fail("%s: Lua stack overflow", what);
+        return FL_ECALLBACK;
+    }
+    push_table(L);
+    if (lua_rawgetp(L, -1, key) != LUA_TFUNCTION) {
+        lua_settop(L, top);
+        l_callback_fail("%s: the function is gone", what);
+        return FL_ECALLBACK;
+    }
+    for (i = 0; i < nargs; i++) lua_pushnumber(L, args[i]);
+    if (lua_pcall(L, nargs, nres, 0) != LUA_OK) {
+        const char *err = lua_tostring(L, -1);
+        l_callback_fail("%s: the function failed: %s", what,
+                        err ? err : "(error object is not a string)");
+        lua_settop(L, top);
+        return FL_ECALLBACK;
+    }
+    for (i = 0; i < nres; i++) {
+        int idx = top + 2 + i;
+        if (lua_type(L, idx) != LUA_TNUMBER) {
+            l_callback_fail("%s: the function must return %d numbers, result %d is %s",
+                            what, nres, i + 1, luaL_typename(L, idx));
+            lua_settop(L, top);
+            return FL_ECALLBACK;
+        }
+        res[i] = lua_tonumber(L, idx);
+        if (!isfinite(res[i])) {
+            l_callback_fail("%s: the function returned %s as result %d", what,
+                            isnan(res[i]) ? "nan" : "an infinite value", i + 1);
+            lua_settop(L, top);
+            return FL_ECALLBACK;
+        }
+    }
+    lua_settop(L, top);
+    return FL_OK;
+}
+
+int l_status_error(lua_State *L, const char *fn, int status, const char *where)
+{
+    if (status == FL_ECALLBACK)
+        return luaL_error(L, "%s", l_callback_message());
+    return luaL_error(L, "%s: %s%s%s", fn, fl_strerror(status),
+                      where && *where ? " " : "", where ? where : "");
+}
