@@ -106,6 +106,19 @@ static char *uncomment(char *line, const char *cc)
     return trim(line);
 }
 
+/* The next line of the buffer at *cursor (cut off in place), its comment
+ * removed and blanks trimmed; NULL at the end.  Counts lines in *lineno. */
+static char *next_line(char **cursor, const char *cc, long *lineno)
+{
+    char *line = *cursor, *next;
+    if (!line) return NULL;
+    next = strchr(line, '\n');
+    if (next) *next++ = '\0';
+    *cursor = next;
+    ++*lineno;
+    return uncomment(line, cc);
+}
+
 /* Split into fields: on commas/semicolons if there are any (empty fields
  * kept), otherwise on white space.  Returns the number of fields. */
 static int split(char *line, char **field)
@@ -171,13 +184,9 @@ static int read_columns(char *buf, const profile_read_opts_t *o, profile_data_t 
     char *field[MAX_FIELDS];
     int ucol = o->ucol, gcol = o->gcol, seen_content = 0, st;
     long lineno = 0;
-    char *line = buf;
+    char *cursor = buf, *line;
 
-    while (line) {
-        char *next = strchr(line, '\n');
-        if (next) *next++ = '\0';
-        lineno++;
-        line = uncomment(line, "#!");
+    while ((line = next_line(&cursor, "#!", &lineno))) {
         if (*line) {
             int n = split(line, field);
             if (!seen_content && is_header(field, n)) {
@@ -199,7 +208,6 @@ static int read_columns(char *buf, const profile_read_opts_t *o, profile_data_t 
                 if ((st = push_point(d, u, g))) return st;
             }
         }
-        line = next;
     }
     return FL_OK;
 }
@@ -250,14 +258,10 @@ static int read_simpack(char *buf, profile_data_t *d)
     struct simpack s = { 0, 0, 0, 1, 0, 1, 0, 0, 0, 0 };
     int in_point = 0, in_header = 0, nblocks = 0, st;
     long lineno = 0;
-    char *line = buf, *field[MAX_FIELDS];
+    char *cursor = buf, *line, *field[MAX_FIELDS];
 
     d->simpack_type = -1;
-    while (line) {
-        char *next = strchr(line, '\n');
-        if (next) *next++ = '\0';
-        lineno++;
-        line = uncomment(line, "!");
+    while ((line = next_line(&cursor, "!", &lineno))) {
         if (*line) {
             if (strcmp(line, "point.begin") == 0) {
                 if (in_point)
@@ -295,7 +299,6 @@ static int read_simpack(char *buf, profile_data_t *d)
                 }
             }
         }
-        line = next;
     }
     if (in_point)
         return fail(d, FL_EINVAL, lineno, "the point block is not closed by point.end");
