@@ -399,6 +399,9 @@ static void push_data_dirs(lua_State *L)
         lua_rawseti(L, -3, ++k);
         lua_pushfstring(L, "%s/../data", lua_tostring(L, -1));
         lua_rawseti(L, -3, ++k);
+        /* an installed tree that was moved: <prefix>/bin/flange */
+        lua_pushfstring(L, "%s/../share/flange/data", lua_tostring(L, -1));
+        lua_rawseti(L, -3, ++k);
     }
     lua_pop(L, 1);
     lua_pushliteral(L, FLANGE_DATADIR "/data");

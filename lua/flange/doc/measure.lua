@@ -96,7 +96,7 @@ Example:
   { name = "flange.data", topic = "measured",
     usage = "flange.data([name])",
     summary = "full path of a data file shipped with flange",
-    text = [=[Returns the full path of the data file name (for example "s1002-wheel-mbench-v3.prw"), looking in this order: the directories listed in the environment variable FLANGE_DATA (separated by ':'), the directories data and ../data next to the flange executable (which finds the source tree's data/ when run from a build), and the installed data directory. Without a name, returns the first of these directories that exists. An error lists the places searched.
+    text = [=[Returns the full path of the data file name (for example "s1002-wheel-mbench-v3.prw"), looking in this order: the directories listed in the environment variable FLANGE_DATA (separated by ':'), the directories data, ../data and ../share/flange/data next to the flange executable (which finds the source tree's data/ when run from a build, and a moved installation), and the installed data directory. Without a name, returns the first of these directories that exists. An error lists the places searched.
 
 Files shipped: s1002-wheel-mbench-v3.prw (S1002 wheel, SIMPACK, mm), s1002-wheel-analytic.csv (S1002 from the standard's formulas every 0.1 mm: S_mm, F_mm, dFdS), uic60-rail-mbench-v3.prr (UIC60 rail head, canted 1:40, z downward), kalker-coefficients.csv, with README.md (provenance) and LICENSE-Apache-2.0.md.]=] },
 
