@@ -36,24 +36,62 @@ typedef struct track {
     void *force_ctx;
 } track_t;
 
-/* Build from segment kinds, lengths, curvatures and cants as the user gave
- * them (track.c resolves spirals and headings).  Copies segs. */
+/* Standard gravity in in/s^2, the default of the inch-pound examples. */
+#define TRACK_GRAVITY_INCH (9.80665 / 0.0254)
+/* Distance between rail centres of standard gauge (56.5 in between gauge
+ * faces plus a rail head), in inches: the default G with inch units. */
+#define TRACK_GAUGE_INCH 59.5
+
+/* Build from the schedule as the user gave it: for each segment its kind
+ * and len; for a curve also k0 (curvature 1/R, signed) and c0 (cant, the
+ * height of the +y rail over the other, so positive on the outside of a
+ * positive curve).  Every other field is ignored and filled here: s0 from
+ * s = 0, spirals ramp k and c linearly from the end of the segment before
+ * to the start of the one after (from/to 0 when the spiral is first/last),
+ * h0 is the exact integral of curvature.  Copies segs.  Force mode NONE.
+ * On a bad schedule returns NULL with *status = FL_EINVAL
+ * (track_schedule_error says why). */
 track_t *track_new(const track_seg_t *segs, size_t n, int *status);
-/* One constant curve of curvature 1/R (R may be negative; R = HUGE_VAL or 0
- * curvature for tangent) and the given length. */
+/* Why a schedule is bad, or NULL if it is good; *bad (if given) is set to
+ * the 0-based index of the offending segment. */
+const char *track_schedule_error(const track_seg_t *segs, size_t n, size_t *bad);
+/* One constant curve of curvature kappa (0 for a tangent; may be negative)
+ * and the given length, without cant. */
 track_t *track_constant(double kappa, double length);
 void track_free(track_t *t);
 
+/* The frame force: constant, from speed and cant, or a user function.
+ * track_set_speed: speed V, weight Wb through the frame, gauge G (rail
+ * centres, in the unit of the cant), gravity g in length/time^2 consistent
+ * with V.  Returns FL_EINVAL (and changes nothing) on a non-finite or
+ * non-positive G or g, negative Wb or non-finite V. */
+int track_set_force_const(track_t *t, double P);
+int track_set_speed(track_t *t, double speed, double body_weight,
+                    double gauge, double gravity);
+int track_set_force_fn(track_t *t, track_force_fn fn, void *ctx);
+
+/* The speed at which V^2 kappa/g = cant/G (P = 0), or NaN when cant and
+ * kappa have opposite signs or kappa = 0 with cant != 0 (0 when cant = 0). */
+double track_balance_speed(double kappa, double cant, double gauge,
+                           double gravity);
+
 double track_length(const track_t *t);
-/* Beyond either end the track continues with its end curvature and cant. */
+/* Beyond either end the track continues with its end curvature and cant.
+ * At a joint where curvature jumps (a curve without a spiral) the value is
+ * that of the segment that starts there. */
 double track_curvature(const track_t *t, double s);
 double track_heading(const track_t *t, double s);
 double track_cant(const track_t *t, double s);
+/* The integral of curvature from sa to sb (the turn of the track between
+ * them), exact and computed piece by piece, not as a difference of two
+ * headings, so it keeps its relative accuracy far along a long track. */
+double track_turn(const track_t *t, double sa, double sb);
 int track_force(const track_t *t, double s, double *P);
 
 /* Everything a two-axle vehicle centred at s with half wheelbase a needs:
  * curvature at s+a and s-a, th1 = heading(s+a)-heading(s),
- * th2 = heading(s)-heading(s-a). */
+ * th2 = heading(s)-heading(s-a) (as track_turn, a >= 0).  One binary
+ * search, then a forward walk: cheap enough for every right-hand side. */
 void track_axles(const track_t *t, double s, double a,
                  double *k1, double *k2, double *th1, double *th2);
 
