@@ -290,6 +290,10 @@ static void test_axles_across_joints(void **state)
     near(th1, k * (1800.0 * 1800 - 900.0 * 900) / 3600 + 400 * k, 1, "th1 long", 1500);
     near(th2, k * 900.0 * 900 / 3600, 1, "th2 long", 1500);
     near(k2, 0, k, "k2 long", 1500);
+    /* an axle pair spanning a whole segment: 500 - 2000 to 500 + 2000 */
+    track_axles(t, 500, 2000, &k1, &k2, &th1, &th2);
+    near(th1, 0.15 + 100 * k, 1, "th1 over the whole spiral", 500);
+    near(th2, 0, 1, "th2 before the start", 500);
     /* beyond the start (tangent continues) and the end */
     track_axles(t, 20, a, &k1, &k2, &th1, &th2);
     near(th1, 0, k * a, "th1 at the start", 20);
