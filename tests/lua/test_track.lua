@@ -208,4 +208,15 @@ T.test("bad schedules name flange.track and the segment", function()
   T.rnear(ok:curvature(-10), 0, RT, "a first spiral ramps from tangent")
 end)
 
+T.test("every track function and method has a help entry", function()
+  local doc = {}
+  for _, e in ipairs(require "flange.doc.track") do doc[e.name] = e end
+  for _, f in ipairs{ "track", "tangent", "spiral", "curve", "balance_speed" } do
+    T.truthy(doc["flange." .. f] and doc["flange." .. f].usage, "help for flange." .. f)
+  end
+  for m in pairs(debug.getregistry()["flange.Track"].methods) do
+    T.truthy(doc["Track:" .. m] and doc["Track:" .. m].class == "flange.Track", "help for Track:" .. m)
+  end
+end)
+
 T.done()
