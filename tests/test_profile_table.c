@@ -248,6 +248,7 @@ static void test_read_errors(void **state)
     profile_read_defaults(&on);
     on.uname = "x";
     expect_read_error("1,2\n3,x\n", &o, 2, "not a finite number");
+    expect_read_error("u 1\n3 4\n", &o, 1, "column 1 is not a finite number: 'u'");
     expect_read_error("1,2\n3\n", &o, 2, "column 2 is needed");
     expect_read_error("u,g\n1,\n", &o, 2, "column 2 is empty");
     expect_read_error("1 2\n3 nan\n", &o, 2, "not a finite number");

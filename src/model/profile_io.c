@@ -149,12 +149,18 @@ static int split(char *line, char **field)
     return n;
 }
 
+/* A header names every column: no field is a number (a line mixing names
+ * and numbers is data, and its bad field is reported). */
 static int is_header(char **field, int n)
 {
     double x;
-    for (int i = 0; i < n; i++)
-        if (*field[i] && !parse_number(field[i], &x)) return 1;
-    return 0;
+    int names = 0;
+    for (int i = 0; i < n; i++) {
+        if (!*field[i]) continue;
+        if (parse_number(field[i], &x)) return 0;
+        names++;
+    }
+    return names > 0;
 }
 
 /* Column number (1-based) of name in the header, or 0. */
