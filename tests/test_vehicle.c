@@ -50,21 +50,30 @@ static void fixture_free(fixture_t *fx)
 /* MODEL sec. 4, eq. 16 corrected, for linear creep f and a cone:
  *   y'   = psi - (Fg + kL d)/(2f),            Fg = 4 W alpha y/l
  *   psi' = kappa - alpha y/(r l) - kR e/(2 f l^2)   (Mg = 0)
- * with the frame of sec. 5 (th1 = th2 = a kappa on a constant curve). */
-static void closed_form_truck(const double *x, double kappa, double W, double P,
-                              double *rate)
+ * with the frame of sec. 5; k[i] the axles' curvatures, th1, th2 the turns. */
+static void closed_form_truck(const double *x, const double *k, double th1, double th2,
+                              double W, double P, double *rate)
 {
-    double a = HALF_BASE, th = a * kappa;
+    double a = HALF_BASE;
     double y3 = 0.5 * (x[0] + x[2] + P / KL);
-    double psi3 = (KR * (x[1] + x[3] - th + th) + KL * a * (x[0] - x[2])) /
+    double psi3 = (KR * (x[1] + x[3] - th1 + th2) + KL * a * (x[0] - x[2])) /
                   (2 * (KR + a * a * KL));
     double d[2] = { x[0] - y3 - a * psi3, x[2] - y3 + a * psi3 };
-    double e[2] = { x[1] - psi3 - th, x[3] - psi3 + th };
+    double e[2] = { x[1] - psi3 - th1, x[3] - psi3 + th2 };
     for (int i = 0; i < 2; i++) {
         double y = x[2 * i], Fg = 4 * W * ALPHA * y / WS_L;
         rate[2 * i] = x[2 * i + 1] - (Fg + KL * d[i]) / (2 * WS_F);
-        rate[2 * i + 1] = kappa - ALPHA * y / (WS_R * WS_L) - KR * e[i] / (2 * WS_F * WS_L * WS_L);
+        rate[2 * i + 1] = k[i] - ALPHA * y / (WS_R * WS_L) - KR * e[i] / (2 * WS_F * WS_L * WS_L);
     }
+}
+
+static void check_rates(const vehicle_state_t *st, const double *x, const double *rate)
+{
+    /* rounding only: relative 1e-12 of the rate's own terms */
+    NEAR(st->ax[0].dy, rate[0], 1e-12 * (fabs(x[1]) + 0.5), "y1'");
+    NEAR(st->ax[0].dpsi, rate[1], 1e-12 * (1 / RADIUS + 1e-3), "psi1'");
+    NEAR(st->ax[1].dy, rate[2], 1e-12 * (fabs(x[3]) + 0.5), "y2'");
+    NEAR(st->ax[1].dpsi, rate[3], 1e-12 * (1 / RADIUS + 1e-3), "psi2'");
 }
 
 static void test_linear_truck_rates_closed_form(void **state)
@@ -72,21 +81,51 @@ static void test_linear_truck_rates_closed_form(void **state)
     fixture_t fx;
     vehicle_state_t st = { 0 };
     uint64_t seed = 11;
+    double k[2] = { 1 / RADIUS, 1 / RADIUS }, th = HALF_BASE / RADIUS;
     (void)state;
     fixture_init(&fx, profile_conical(ALPHA), law_make(CREEP_LINEAR, WS_F, WS_F, 0), 1 / RADIUS);
     fx.truck.P = 800;
-    for (int k = 0; k < 500; k++) {
+    for (int n = 0; n < 500; n++) {
         double x[4], rate[4];
         for (int i = 0; i < 4; i++) x[i] = rnd_in(&seed, -0.5, 0.5) * (i & 1 ? 0.02 : 1);
         assert_int_equal(vehicle_evaluate(&fx.truck, fx.trk, rnd_in(&seed, 0, 1e4), x, &st), FL_OK);
-        closed_form_truck(x, 1 / RADIUS, WS_W, 800, rate);
-        /* rounding only: relative 1e-12 of the rate's own terms */
-        NEAR(st.ax[0].dy, rate[0], 1e-12 * (fabs(x[1]) + 0.5), "y1'");
-        NEAR(st.ax[0].dpsi, rate[1], 1e-12 * (1 / RADIUS + 1e-3), "psi1'");
-        NEAR(st.ax[1].dy, rate[2], 1e-12 * (fabs(x[3]) + 0.5), "y2'");
-        NEAR(st.ax[1].dpsi, rate[3], 1e-12 * (1 / RADIUS + 1e-3), "psi2'");
+        closed_form_truck(x, k, th, th, WS_W, 800, rate);
+        check_rates(&st, x, rate);
         RNEAR(st.y3, 0.5 * (x[0] + x[2] + 800 / KL), 1e-14, "y3");
         NEAR(st.P, 800, 0, "P");
+    }
+    fixture_free(&fx);
+}
+
+/* In a spiral the axles see different curvatures and turns: tangent 600,
+ * spiral 1800 to R = 6000, curve.  With x = s - 600 in the spiral,
+ * kappa = k x/1800 and heading = k x^2/3600 (hand integration). */
+static void test_linear_truck_rates_in_spiral(void **state)
+{
+    const track_seg_t segs[3] = {
+        { TRACK_TANGENT, 0, 600, 0, 0, 0, 0, 0 },
+        { TRACK_SPIRAL, 0, 1800, 0, 0, 0, 0, 0 },
+        { TRACK_CURVE, 0, 3000, 1 / 6000.0, 1 / 6000.0, 0, 0, 0 },
+    };
+    fixture_t fx;
+    vehicle_state_t st = { 0 };
+    double kc = 1 / 6000.0, a = HALF_BASE;
+    uint64_t seed = 13;
+    (void)state;
+    fixture_init(&fx, profile_conical(ALPHA), law_make(CREEP_LINEAR, WS_F, WS_F, 0), 0);
+    track_free(fx.trk);
+    fx.trk = track_new(segs, 3, NULL);
+    assert_non_null(fx.trk);
+    for (int n = 0; n < 100; n++) {
+        double s = rnd_in(&seed, 600 + a, 2400 - a), xs = s - 600, x[4], rate[4];
+        double k[2] = { kc * (xs + a) / 1800, kc * (xs - a) / 1800 };
+        double th1 = kc * ((xs + a) * (xs + a) - xs * xs) / 3600;
+        double th2 = kc * (xs * xs - (xs - a) * (xs - a)) / 3600;
+        for (int i = 0; i < 4; i++) x[i] = rnd_in(&seed, -0.5, 0.5) * (i & 1 ? 0.02 : 1);
+        assert_int_equal(vehicle_evaluate(&fx.truck, fx.trk, s, x, &st), FL_OK);
+        closed_form_truck(x, k, th1, th2, WS_W, 0, rate);
+        check_rates(&st, x, rate);
+        RNEAR(st.th1 - st.th2, kc * a * a / 1800, 1e-9, "th1 - th2 = k a^2/1800");
     }
     fixture_free(&fx);
 }
@@ -333,6 +372,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_linear_truck_rates_closed_form),
+        cmocka_unit_test(test_linear_truck_rates_in_spiral),
         cmocka_unit_test(test_linear_free_wheelset_closed_form),
         cmocka_unit_test(test_linear_truck_steady_state),
         cmocka_unit_test(test_mirror_symmetry),
