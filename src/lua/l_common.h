@@ -48,6 +48,25 @@ const char *l_callback_message(void);
  * FL_ECALLBACK, else "fn: <fl_strerror> <where>". */
 int l_status_error(lua_State *L, const char *fn, int status, const char *where);
 
+/* Building the types (l_helpers.c).  l_new_class makes metatable mt once,
+ * with `methods`, __index, __tostring and __gc, and leaves the stack as it
+ * was.  l_push_method pushes the method of obj's class named by the value
+ * at key and returns 1, or pushes nothing and returns 0 (for __index
+ * functions that look in methods first).  l_add_functions sets fns in the
+ * subtable `name` of the table on top (e.g. flange.profile), made if
+ * missing. */
+void l_new_class(lua_State *L, const char *mt, const luaL_Reg *methods,
+                 lua_CFunction index, lua_CFunction tostring, lua_CFunction gc);
+int l_push_method(lua_State *L, int obj, int key);
+void l_add_functions(lua_State *L, const char *name, const luaL_Reg *fns);
+/* A positional number argument (flags L_REQUIRED, L_POSITIVE, L_NONNEG;
+ * def when absent and not required): "fn: argument 'name' must be ...". */
+double l_arg_number(lua_State *L, int idx, const char *fn, const char *name,
+                    int flags, double def);
+/* Keep the function at fidx in user value 1 of the userdata on top and
+ * register it for l_callback_call under key. */
+void l_callback_keep(lua_State *L, int fidx, const void *key);
+
 /* Submodule openers: each adds its fields to the table on top of the stack
  * (the flange table) and leaves the stack as it found it. */
 void l_profile_open(lua_State *L);   /* flange.profile.{conical,poly,lua} */

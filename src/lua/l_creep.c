@@ -127,9 +127,7 @@ static int l_creep_lua(lua_State *L)
         return luaL_error(L, "flange.creep.lua: argument must be a function(v, N) "
                           "returning F, dFdv, got %s", l_typename(L, 1));
     pp = new_creep_ud(L, CREEP_CALLBACK, "flange.creep.lua");
-    lua_pushvalue(L, 1);
-    lua_setiuservalue(L, -2, 1);
-    l_callback_register(L, pp, 1);
+    l_callback_keep(L, 1, pp);
     (*pp)->fn = lua_creep_fn;
     (*pp)->ctx = pp;
     (*pp)->fx = (*pp)->fy = 1;
@@ -153,14 +151,9 @@ static int l_creep_force(lua_State *L)
 {
     const char *fn = "Creep:force";
     const creep_t *law = l_creep_check(L, 1, fn, "self");
-    double v, N, F, dF;
+    double v = l_arg_number(L, 2, fn, "v", L_REQUIRED | L_NONNEG, 0);
+    double N = l_arg_number(L, 3, fn, "N", L_REQUIRED | L_POSITIVE, 0), F, dF;
     int st;
-    if (lua_type(L, 2) != LUA_TNUMBER || !((v = lua_tonumber(L, 2)) >= 0) || !isfinite(v))
-        return luaL_error(L, "%s: argument 'v' must be a non-negative number, got %s",
-                          fn, lua_type(L, 2) == LUA_TNUMBER ? lua_tostring(L, 2) : l_typename(L, 2));
-    if (lua_type(L, 3) != LUA_TNUMBER || !((N = lua_tonumber(L, 3)) > 0) || !isfinite(N))
-        return luaL_error(L, "%s: argument 'N' must be a positive number, got %s",
-                          fn, lua_type(L, 3) == LUA_TNUMBER ? lua_tostring(L, 3) : l_typename(L, 3));
     l_callback_enter(L);
     st = creep_force(law, v, N, &F, &dF);
     if (st != FL_OK) return l_status_error(L, fn, st, NULL);
@@ -202,10 +195,7 @@ static int l_creep_index(lua_State *L)
     const creep_t *law = l_creep_check(L, 1, "Creep", "self");
     const char *k;
     int sat = creep_saturates(law), coef = law->kind != CREEP_CALLBACK;
-    lua_getmetatable(L, 1);
-    lua_getfield(L, -1, "methods");
-    lua_pushvalue(L, 2);
-    if (lua_rawget(L, -2) != LUA_TNIL) return 1;
+    if (l_push_method(L, 1, 2)) return 1;
     if (lua_type(L, 2) != LUA_TSTRING) return 0;
     k = lua_tostring(L, 2);
     if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name(law));
@@ -227,23 +217,6 @@ void l_creep_open(lua_State *L)
         { "linear", l_creep_linear }, { "cooperrider", l_creep_cooperrider },
         { "polach", l_creep_polach }, { "lua", l_creep_lua }, { NULL, NULL }
     };
-    if (luaL_newmetatable(L, L_CREEP_MT)) {
-        luaL_newlib(L, methods);
-        lua_setfield(L, -2, "methods");
-        lua_pushcfunction(L, l_creep_index);
-        lua_setfield(L, -2, "__index");
-        lua_pushcfunction(L, l_creep_tostring);
-        lua_setfield(L, -2, "__tostring");
-        lua_pushcfunction(L, l_creep_gc);
-        lua_setfield(L, -2, "__gc");
-    }
-    lua_pop(L, 1);
-    if (lua_getfield(L, -1, "creep") != LUA_TTABLE) {
-        lua_pop(L, 1);
-        lua_newtable(L);
-        lua_pushvalue(L, -1);
-        lua_setfield(L, -3, "creep");
-    }
-    luaL_setfuncs(L, ctors, 0);
-    lua_pop(L, 1);
+    l_new_class(L, L_CREEP_MT, methods, l_creep_index, l_creep_tostring, l_creep_gc);
+    l_add_functions(L, "creep", ctors);
 }

@@ -48,17 +48,9 @@ static int l_profile_gc(lua_State *L)
 
 /* ---- constructors ---- */
 
-static double arg_number(lua_State *L, int idx, const char *fn, const char *name)
-{
-    if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(lua_tonumber(L, idx)))
-        luaL_error(L, "%s: argument '%s' must be a finite number, got %s", fn, name,
-                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
-    return lua_tonumber(L, idx);
-}
-
 static int l_profile_conical(lua_State *L)
 {
-    double alpha = arg_number(L, 1, "flange.profile.conical", "alpha");
+    double alpha = l_arg_number(L, 1, "flange.profile.conical", "alpha", L_REQUIRED, 0);
     profile_t **pp = new_profile_ud(L);
     if (!(*pp = profile_conical(alpha)))
         return luaL_error(L, "flange.profile.conical: out of memory");
@@ -116,9 +108,7 @@ static int l_profile_lua(lua_State *L)
         return luaL_error(L, "flange.profile.lua: argument must be a function(u) "
                           "returning g, slope, got %s", l_typename(L, 1));
     pp = new_profile_ud(L);
-    lua_pushvalue(L, 1);
-    lua_setiuservalue(L, -2, 1);
-    l_callback_register(L, pp, 1);
+    l_callback_keep(L, 1, pp);
     if (!(*pp = profile_callback(lua_profile_fn, pp)))
         return luaL_error(L, "flange.profile.lua: out of memory");
     return 1;
@@ -239,12 +229,9 @@ static int l_profile_index(lua_State *L)
 {
     const profile_t *p = l_profile_check(L, 1, "Profile", "self");
     const char *k;
-    lua_getmetatable(L, 1);
-    lua_getfield(L, -1, "methods");
-    lua_pushvalue(L, 2);
-    if (lua_rawget(L, -2) != LUA_TNIL) return 1;
+    if (l_push_method(L, 1, 2)) return 1;
+    if (lua_type(L, 2) != LUA_TSTRING) return 0;
     k = lua_tostring(L, 2);
-    if (!k || lua_type(L, 2) != LUA_TSTRING) return 0;
     if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name(p));
     else if (strcmp(k, "alpha") == 0 && p->kind == PROFILE_CONICAL) lua_pushnumber(L, p->alpha);
     else if (strcmp(k, "degree") == 0 && p->kind == PROFILE_POLY) lua_pushinteger(L, (lua_Integer)p->n - 1);
@@ -263,23 +250,6 @@ void l_profile_open(lua_State *L)
         { "conical", l_profile_conical }, { "poly", l_profile_poly },
         { "lua", l_profile_lua }, { NULL, NULL }
     };
-    if (luaL_newmetatable(L, L_PROFILE_MT)) {
-        luaL_newlib(L, methods);
-        lua_setfield(L, -2, "methods");
-        lua_pushcfunction(L, l_profile_index);
-        lua_setfield(L, -2, "__index");
-        lua_pushcfunction(L, l_profile_tostring);
-        lua_setfield(L, -2, "__tostring");
-        lua_pushcfunction(L, l_profile_gc);
-        lua_setfield(L, -2, "__gc");
-    }
-    lua_pop(L, 1);
-    if (lua_getfield(L, -1, "profile") != LUA_TTABLE) {
-        lua_pop(L, 1);
-        lua_newtable(L);
-        lua_pushvalue(L, -1);
-        lua_setfield(L, -3, "profile");
-    }
-    luaL_setfuncs(L, ctors, 0);
-    lua_pop(L, 1);
+    l_new_class(L, L_PROFILE_MT, methods, l_profile_index, l_profile_tostring, l_profile_gc);
+    l_add_functions(L, "profile", ctors);
 }

@@ -1,6 +1,7 @@
 /* flange.wheelset and flange.truck: the flange.Wheelset and flange.Truck
  * types, both usable wherever a vehicle is expected (l_vehicle_check). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -132,15 +133,6 @@ static int l_truck_new(lua_State *L)
 
 /* ---- wheelset methods ---- */
 
-static double arg_number(lua_State *L, int idx, const char *fn, const char *name, double def)
-{
-    if (lua_isnoneornil(L, idx) && !isnan(def)) return def;
-    if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(lua_tonumber(L, idx)))
-        luaL_error(L, "%s: argument '%s' must be a finite number, got %s", fn, name,
-                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
-    return lua_tonumber(L, idx);
-}
-
 static void geometry_or_error(lua_State *L, const wheelset_t *ws, double y, double psi,
                               const char *fn, ws_geom_t *g)
 {
@@ -158,7 +150,7 @@ static int l_wheelset_geometry(lua_State *L)
 {
     const char *fn = "Wheelset:geometry";
     l_wheelset_t *w = check_wheelset(L, 1, fn, "self");
-    double y = arg_number(L, 2, fn, "y", NAN), psi = arg_number(L, 3, fn, "psi", 0);
+    double y = l_arg_number(L, 2, fn, "y", L_REQUIRED, 0), psi = l_arg_number(L, 3, fn, "psi", 0, 0);
     ws_geom_t g;
     geometry_or_error(L, &w->ws, y, psi, fn, &g);
     lua_createtable(L, 0, 8);
@@ -195,7 +187,7 @@ static int l_wheelset_tracking_radius(lua_State *L)
         }
         return 1;
     }
-    lua_pushnumber(L, tracking_radius(L, w, arg_number(L, 2, fn, "y", NAN), fn));
+    lua_pushnumber(L, tracking_radius(L, w, l_arg_number(L, 2, fn, "y", L_REQUIRED, 0), fn));
     return 1;
 }
 
@@ -224,7 +216,7 @@ static int l_vehicle_evaluate(lua_State *L)
     const char *fn = luaL_testudata(L, 1, L_TRUCK_MT) ? "Truck:evaluate" : "Wheelset:evaluate";
     const vehicle_t *v = l_vehicle_check(L, 1, fn, "self");
     const track_t *trk = l_track_check(L, 2, fn, "track");
-    double s = arg_number(L, 3, fn, "s", NAN), x[4], row[MAX_CHANNELS];
+    double s = l_arg_number(L, 3, fn, "s", L_REQUIRED, 0), x[4], row[MAX_CHANNELS];
     const char *const *names = v->naxles == 1 ? fields1 : fields2;
     vehicle_state_t st;
     size_t dim = vehicle_dim(v), n = vehicle_nchannels(v);
@@ -260,55 +252,66 @@ static int l_vehicle_evaluate(lua_State *L)
 
 /* ---- fields and strings ---- */
 
-/* Push the method named at index 2, if there is one. */
-static int push_method(lua_State *L)
-{
-    lua_getmetatable(L, 1);
-    lua_getfield(L, -1, "methods");
-    lua_pushvalue(L, 2);
-    return lua_rawget(L, -2) != LUA_TNIL;
-}
+/* Readable number fields: name and the double's offset in the userdata. */
+typedef struct number_field {
+    const char *name;
+    size_t offset;
+} number_field_t;
 
-static int l_wheelset_index(lua_State *L)
+static const number_field_t wheelset_fields[] = {
+    { "r", offsetof(l_wheelset_t, ws.r) }, { "l", offsetof(l_wheelset_t, ws.l) },
+    { "W", offsetof(l_wheelset_t, ws.W) }, { "delta0", offsetof(l_wheelset_t, ws.delta0) },
+    { "P", offsetof(l_wheelset_t, veh.P) }, { "psi_max", offsetof(l_wheelset_t, veh.psi_max) },
+    { NULL, 0 }
+};
+static const number_field_t truck_fields[] = {
+    { "a", offsetof(l_truck_t, veh.a) }, { "kL", offsetof(l_truck_t, veh.kL) },
+    { "kR", offsetof(l_truck_t, veh.kR) }, { "P", offsetof(l_truck_t, veh.P) },
+    { "psi_max", offsetof(l_truck_t, veh.psi_max) }, { NULL, 0 }
+};
+
+/* __index: a method, a number field, naxles, or (via user values) the
+ * objects named in uv; else nil.  uv lists user-value names, 1-based. */
+static int vehicle_index(lua_State *L, const number_field_t *fields,
+                         const char *const *uv, int naxles)
 {
-    l_wheelset_t *w = check_wheelset(L, 1, "Wheelset", "self");
     const char *k;
-    if (push_method(L)) return 1;
+    if (l_push_method(L, 1, 2)) return 1;
     if (lua_type(L, 2) != LUA_TSTRING) return 0;
     k = lua_tostring(L, 2);
-    if (strcmp(k, "r") == 0) lua_pushnumber(L, w->ws.r);
-    else if (strcmp(k, "l") == 0) lua_pushnumber(L, w->ws.l);
-    else if (strcmp(k, "W") == 0) lua_pushnumber(L, w->ws.W);
-    else if (strcmp(k, "delta0") == 0) lua_pushnumber(L, w->ws.delta0);
-    else if (strcmp(k, "P") == 0) lua_pushnumber(L, w->veh.P);
-    else if (strcmp(k, "psi_max") == 0) lua_pushnumber(L, w->veh.psi_max);
-    else if (strcmp(k, "naxles") == 0) lua_pushinteger(L, 1);
-    else if (strcmp(k, "profile") == 0) lua_getiuservalue(L, 1, 1);
-    else if (strcmp(k, "creep") == 0) lua_getiuservalue(L, 1, 2);
+    for (const number_field_t *f = fields; f->name; f++)
+        if (strcmp(k, f->name) == 0) {
+            lua_pushnumber(L, *(const double *)((const char *)lua_touserdata(L, 1) + f->offset));
+            return 1;
+        }
+    for (int i = 0; uv[i]; i++)
+        if (strcmp(k, uv[i]) == 0) {
+            lua_getiuservalue(L, 1, i + 1);
+            return 1;
+        }
+    if (strcmp(k, "naxles") == 0) lua_pushinteger(L, naxles);
     else lua_pushnil(L);
     return 1;
 }
 
+static int l_wheelset_index(lua_State *L)
+{
+    static const char *const uv[] = { "profile", "creep", NULL };
+    check_wheelset(L, 1, "Wheelset", "self");
+    return vehicle_index(L, wheelset_fields, uv, 1);
+}
+
 static int l_truck_index(lua_State *L)
 {
+    static const char *const uv[] = { "front", "rear", NULL };
     l_truck_t *t = luaL_checkudata(L, 1, L_TRUCK_MT);
-    const char *k;
-    if (push_method(L)) return 1;
-    if (lua_type(L, 2) != LUA_TSTRING) return 0;
-    k = lua_tostring(L, 2);
-    if (strcmp(k, "a") == 0) lua_pushnumber(L, t->veh.a);
-    else if (strcmp(k, "kL") == 0) lua_pushnumber(L, t->veh.kL);
-    else if (strcmp(k, "kR") == 0) lua_pushnumber(L, t->veh.kR);
-    else if (strcmp(k, "P") == 0) lua_pushnumber(L, t->veh.P);
-    else if (strcmp(k, "psi_max") == 0) lua_pushnumber(L, t->veh.psi_max);
-    else if (strcmp(k, "naxles") == 0) lua_pushinteger(L, 2);
-    else if (strcmp(k, "front") == 0) lua_getiuservalue(L, 1, 1);
-    else if (strcmp(k, "rear") == 0) lua_getiuservalue(L, 1, 2);
-    else if (strcmp(k, "wheelset") == 0) {
+    if (lua_type(L, 2) == LUA_TSTRING && strcmp(lua_tostring(L, 2), "wheelset") == 0) {
+        /* the shared wheelset, if both axles have the same one */
         if (t->veh.ws[0] == t->veh.ws[1]) lua_getiuservalue(L, 1, 1);
         else lua_pushnil(L);
-    } else lua_pushnil(L);
-    return 1;
+        return 1;
+    }
+    return vehicle_index(L, truck_fields, uv, 2);
 }
 
 static int l_wheelset_tostring(lua_State *L)
@@ -336,23 +339,6 @@ static int l_vehicle_gc(lua_State *L)
     return 0;
 }
 
-static void new_type(lua_State *L, const char *mt, const luaL_Reg *methods,
-                     lua_CFunction index, lua_CFunction tostring)
-{
-    if (luaL_newmetatable(L, mt)) {
-        lua_newtable(L);
-        luaL_setfuncs(L, methods, 0);
-        lua_setfield(L, -2, "methods");
-        lua_pushcfunction(L, index);
-        lua_setfield(L, -2, "__index");
-        lua_pushcfunction(L, tostring);
-        lua_setfield(L, -2, "__tostring");
-        lua_pushcfunction(L, l_vehicle_gc);
-        lua_setfield(L, -2, "__gc");
-    }
-    lua_pop(L, 1);
-}
-
 void l_vehicle_open(lua_State *L)
 {
     static const luaL_Reg ws_methods[] = {
@@ -365,8 +351,8 @@ void l_vehicle_open(lua_State *L)
         { "evaluate", l_vehicle_evaluate }, { "channels", l_vehicle_channels },
         { NULL, NULL }
     };
-    new_type(L, L_WHEELSET_MT, ws_methods, l_wheelset_index, l_wheelset_tostring);
-    new_type(L, L_TRUCK_MT, truck_methods, l_truck_index, l_truck_tostring);
+    l_new_class(L, L_WHEELSET_MT, ws_methods, l_wheelset_index, l_wheelset_tostring, l_vehicle_gc);
+    l_new_class(L, L_TRUCK_MT, truck_methods, l_truck_index, l_truck_tostring, l_vehicle_gc);
     lua_pushcfunction(L, l_wheelset_new);
     lua_setfield(L, -2, "wheelset");
     lua_pushcfunction(L, l_truck_new);

@@ -1,0 +1,78 @@
+/* Helpers shared by the bindings: the pieces every flange type's
+ * metatable is made of (__name, __index looking in `methods` first,
+ * __tostring, __gc), positional number arguments, and keeping a Lua
+ * function for a core callback. */
+#include <math.h>
+
+#include "lua/l_common.h"
+
+void l_new_class(lua_State *L, const char *mt, const luaL_Reg *methods,
+                 lua_CFunction index, lua_CFunction tostring, lua_CFunction gc)
+{
+    if (luaL_newmetatable(L, mt)) {
+        lua_newtable(L);
+        luaL_setfuncs(L, methods, 0);
+        lua_setfield(L, -2, "methods");
+        lua_pushcfunction(L, index);
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, tostring);
+        lua_setfield(L, -2, "__tostring");
+        lua_pushcfunction(L, gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_pop(L, 1);
+}
+
+int l_push_method(lua_State *L, int obj, int key)
+{
+    obj = lua_absindex(L, obj);
+    key = lua_absindex(L, key);
+    if (!lua_getmetatable(L, obj)) return 0;
+    if (lua_getfield(L, -1, "methods") != LUA_TTABLE) {
+        lua_pop(L, 2);
+        return 0;
+    }
+    lua_pushvalue(L, key);
+    if (lua_rawget(L, -2) == LUA_TNIL) {
+        lua_pop(L, 3);
+        return 0;
+    }
+    lua_replace(L, -3);
+    lua_pop(L, 1);
+    return 1;
+}
+
+void l_add_functions(lua_State *L, const char *name, const luaL_Reg *fns)
+{
+    if (lua_getfield(L, -1, name) != LUA_TTABLE) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+        lua_pushvalue(L, -1);
+        lua_setfield(L, -3, name);
+    }
+    luaL_setfuncs(L, fns, 0);
+    lua_pop(L, 1);
+}
+
+double l_arg_number(lua_State *L, int idx, const char *fn, const char *name,
+                    int flags, double def)
+{
+    double x;
+    const char *kind = (flags & L_POSITIVE) ? "a positive number" :
+                       (flags & L_NONNEG) ? "a non-negative number" : "a finite number";
+    if (lua_isnoneornil(L, idx) && !(flags & L_REQUIRED)) return def;
+    x = lua_tonumber(L, idx);
+    if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(x) ||
+        ((flags & L_POSITIVE) && !(x > 0)) || ((flags & L_NONNEG) && !(x >= 0)))
+        luaL_error(L, "%s: argument '%s' must be %s, got %s", fn, name, kind,
+                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
+    return x;
+}
+
+void l_callback_keep(lua_State *L, int fidx, const void *key)
+{
+    fidx = lua_absindex(L, fidx);
+    lua_pushvalue(L, fidx);
+    lua_setiuservalue(L, -2, 1);
+    l_callback_register(L, key, fidx);
+}
