@@ -21,6 +21,7 @@ Guards: a yaw |psi| above psi_max (0.1 rad by default, the limit of the small-an
 - delta0: the neutral point on the profile, where the contact is when the wheelset is centred (default 0; must be on the profile).
 - P: a constant lateral force on the free wheelset (default 0), added to the track's P(s).
 - psi_max: the yaw guard in radians (default 0.1, below 1).
+P and psi_max apply when the wheelset runs on its own; as an axle of a truck the truck's own P and psi_max apply.
 The fields are readable afterwards (ws.r, ws.profile ...), and the wheelset keeps its profile and law alive.
 
 Example:
