@@ -1,0 +1,100 @@
+/* Option parsing in the manner of lua.c's collectargs: options first, up to
+ * the script name, "-" (standard input) or "--"; the rest belongs to the
+ * script.  An option's argument may be joined (-eCHUNK) or separate. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+int cli_terminal_ok(const char *name)
+{
+    static const char *const known[] = { "dumb", "png", "svg", "pdf", "none", NULL };
+    for (const char *const *k = known; *k; k++)
+        if (strcmp(name, *k) == 0) return 1;
+    return 0;
+}
+
+void cli_free(struct cli *c)
+{
+    if (!c) return;
+    free(c->actions);
+    c->actions = NULL;
+    c->nactions = 0;
+}
+
+static int fail(char *err, size_t errlen, const char *fmt, const char *what)
+{
+    if (err && errlen) snprintf(err, errlen, fmt, what);
+    return CLI_USAGE_ERROR;
+}
+
+int cli_parse(struct cli *c, int argc, char **argv, char *err, size_t errlen)
+{
+    int i;
+    memset(c, 0, sizeof *c);
+    if (err && errlen) err[0] = '\0';
+    /* at most one action per argument */
+    c->actions = calloc(argc > 0 ? (size_t)argc : 1, sizeof *c->actions);
+    if (!c->actions) return CLI_NOMEM;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *val;
+        char opt;
+        if (a[0] != '-') {              /* the script */
+            c->script = i;
+            return CLI_OK;
+        }
+        if (a[1] == '\0') {             /* "-": the script is stdin */
+            c->script = i;
+            c->script_stdin = 1;
+            return CLI_OK;
+        }
+        if (a[1] == '-') {
+            if (a[2] != '\0') return fail(err, errlen, "unknown option '%s'", a);
+            if (i + 1 < argc) c->script = i + 1;
+            return CLI_OK;
+        }
+        opt = a[1];
+        switch (opt) {
+        case 'i': case 'q': case 'v': case 'h':
+            /* flags may be grouped: -iq */
+            for (const char *p = a + 1; *p; p++) {
+                switch (*p) {
+                case 'i': c->interactive = 1; break;
+                case 'q': c->quiet = 1; break;
+                case 'v': c->version = 1; break;
+                case 'h': return CLI_HELP;
+                default: return fail(err, errlen, "unknown option '%s'", a);
+                }
+            }
+            break;
+        case 'e': case 'l': case 't': case 'o':
+            if (a[2] != '\0') {
+                val = a + 2;
+            } else if (i + 1 < argc) {
+                val = argv[++i];
+            } else {
+                return fail(err, errlen, "option '%s' needs an argument", a);
+            }
+            if (opt == 'e' || opt == 'l') {
+                if (opt == 'l' && (val[0] == '\0' || val[0] == '=' ||
+                                   val[strlen(val) - 1] == '='))
+                    return fail(err, errlen, "bad module name '%s' for -l", val);
+                c->actions[c->nactions].kind = opt == 'e' ? CLI_CHUNK : CLI_MODULE;
+                c->actions[c->nactions++].arg = val;
+            } else if (opt == 't') {
+                if (!cli_terminal_ok(val))
+                    return fail(err, errlen,
+                                "unknown terminal '%s' for -t (" CLI_TERMINALS ")", val);
+                c->terminal = val;
+            } else {
+                if (val[0] == '\0') return fail(err, errlen, "empty directory for -o%s", "");
+                c->outdir = val;
+            }
+            break;
+        default:
+            return fail(err, errlen, "unknown option '%s'", a);
+        }
+    }
+    return CLI_OK;
+}
