@@ -107,3 +107,10 @@ uninstall:
 
 clean:
 	rm -rf build build-* flange
+
+# ---- manual pages (the shell's block) -----------------------------------
+# man/flange-lua.7 is generated from the doc modules lua/flange/doc/*.lua,
+# the same text help() shows; tests/sh/test_man.sh checks it is current.
+.PHONY: man
+man: $(FLANGE)
+	$(FLANGE) -e 'require("flange.mkman").write("man/flange-lua.7")'
