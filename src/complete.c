@@ -147,7 +147,7 @@ static int collect(lua_State *L)
     for (const char *p = w; p < sep; ) {
         const char *e = p;
         while (e < sep && *e != '.' && *e != ':') e++;
-        if (*e == ':' || !is_ident(p, (size_t)(e - p))) {
+        if ((e < sep && *e == ':') || !is_ident(p, (size_t)(e - p))) {
             lua_settop(L, set);
             lua_pushinteger(L, 0);
             return 2;

@@ -185,9 +185,10 @@ static void layout(lua_State *L, int parts, int nparts, int narr,
             multiline = has_newline(L, -1);
             lua_pop(L, 1);
             if (i > 1) luaL_addchar(&b, ',');
-            /* an array item joins the line when it fits */
+            /* an array item joins the line when it fits with the comma
+             * that may follow it */
             if (i <= narr && linecol > 0 && !multiline &&
-                linecol + 2 + (int)len <= o->width) {
+                linecol + 2 + (int)len + 1 <= o->width) {
                 luaL_addchar(&b, ' ');
                 linecol += 2 + (int)len;
             } else {
