@@ -2,7 +2,8 @@
 # Runs every suite and ends with one line "N passed, N failed".
 #   cmocka binaries given as arguments; tests/lua/test_*.lua run by $FLANGE;
 #   tests/sh/test_*.sh run by sh.  Each suite's own output is kept in
-#   $BUILD/test-logs; a failing suite's log is shown.
+#   $BUILD/test-logs (named with the extension, so test_cli and
+#   test_cli.sh do not share a log); a failing suite's log is shown.
 : "${FLANGE:=build/flange}" "${BUILD:=build}"
 FLANGE=$(cd "$(dirname "$FLANGE")" && pwd)/$(basename "$FLANGE")
 export FLANGE
@@ -31,12 +32,12 @@ for t in "$@"; do
 done
 for t in tests/lua/test_*.lua; do
     [ -f "$t" ] || continue
-    n=$(basename "$t" .lua); log=$logs/$n.log
+    n=$(basename "$t"); log=$logs/$n.log
     FLANGE_PATH="tests/lua/?.lua" "$FLANGE" "$t" >"$log" 2>&1 </dev/null; count "$log" $? "$n"
 done
 for t in tests/sh/test_*.sh; do
     [ -f "$t" ] || continue
-    n=$(basename "$t" .sh); log=$logs/$n.log
+    n=$(basename "$t"); log=$logs/$n.log
     sh "$t" >"$log" 2>&1 </dev/null; count "$log" $? "$n"
 done
 echo "$pass passed, $fail failed"

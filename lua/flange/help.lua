@@ -291,8 +291,9 @@ function M.format_class(cls)
   return s .. table_of(list, usage_of) .. "\n"
 end
 
--- The entries and undocumented functions under a table such as flange.profile.
-local function format_table(name)
+-- The entries and undocumented functions under a table such as
+-- flange.profile, and its subtables.
+local function format_table(name, value)
   local d, list, have = M.docs(), {}, {}
   local s = d.byname[name] and (M.format_entry(d.byname[name]) .. "\n") or ""
   local pat = "^" .. name:gsub("%p", "%%%0") .. "%.[%w_]+$"
@@ -302,6 +303,15 @@ local function format_table(name)
   for _, f in ipairs(M.functions()) do
     if f.name:match(pat) and not have[f.name] then
       list[#list + 1] = { name = f.name, summary = "(not documented)" }
+      have[f.name] = true
+    end
+  end
+  if type(value) == "table" then
+    for k, v in pairs(value) do
+      local sub = type(k) == "string" and name .. "." .. k
+      if sub and type(v) == "table" and not have[sub] and k:match("^%a[%w_]*$") then
+        list[#list + 1] = { name = sub, summary = string.format("a table: help %q", sub) }
+      end
     end
   end
   table.sort(list, function(a, b) return a.name < b.name end)
@@ -323,7 +333,9 @@ local function by_string(q)
   if cls then return M.format_class(cls) end
   local dotted = q:gsub("^(%u[%w_]*)%.", "%1:")        -- Result.plot for Result:plot
   if d.byname[dotted] then return M.format_entry(d.byname[dotted]) end
-  local t = format_table(q:match("^flange") and q or "flange." .. q)
+  local full = q:match("^flange") and q or "flange." .. q
+  local ok, value = pcall(load("return " .. full, "=help", "t", { flange = flange }))
+  local t = format_table(full, ok and value or nil)
   if t then return t end
   -- the last part of a name: "conical", "plot"
   local found = {}
@@ -332,17 +344,22 @@ local function by_string(q)
     if last == q then found[#found + 1] = x end
   end
   if #found == 1 then return M.format_entry(found[1]) end
-  if #found == 0 then
-    local lq = q:lower()
-    for _, x in ipairs(d.entries) do
-      if x.name:lower():find(lq, 1, true) or x.summary:lower():find(lq, 1, true) then
-        found[#found + 1] = x
+  -- a word in the names and summaries, else in the texts
+  local lq = q:lower()
+  for _, fields in ipairs{ { "name", "summary" }, { "text" } } do
+    if #found > 0 then break end
+    local function hit(x)
+      for _, f in ipairs(fields) do
+        if x[f]:lower():find(lq, 1, true) then return true end
       end
     end
     for _, x in ipairs(d.topics) do
-      if x.name:lower():find(lq, 1, true) or x.summary:lower():find(lq, 1, true) then
+      if hit(x) then
         found[#found + 1] = { name = x.name, usage = "help \"" .. x.name .. "\"", summary = x.summary }
       end
+    end
+    for _, x in ipairs(d.entries) do
+      if hit(x) then found[#found + 1] = x end
     end
   end
   if #found > 0 then
@@ -367,11 +384,11 @@ local function by_value(v)
     local name = name_of(v)
     if name then
       local d = M.docs()
-      if d.byname[name] then return M.format_entry(d.byname[name]) end
       if type(v) == "table" then
-        local t = format_table(name)
+        local t = format_table(name, v)
         if t then return t end
       end
+      if d.byname[name] then return M.format_entry(d.byname[name]) end
       return nil, string.format("help: %s has no documentation yet", name)
     end
     local lname = lua_name_of(v)
