@@ -210,12 +210,12 @@ static int pmain(lua_State *L)
     create_arg_table(L, argv, argc, c->script);
     lua_gc(L, LUA_GCRESTART);
     lua_gc(L, LUA_GCGEN, 0, 0);
-    if (handle_init(L) != LUA_OK) return 0;
     if (c->version) print_version();
+    if (handle_init(L) != LUA_OK) return 0;
     if (!runargs(L, c)) return 0;
     if (c->script && handle_script(L, c, argv) != LUA_OK) return 0;
     if (c->interactive) {
-        if (!c->quiet) print_banner();
+        if (!c->quiet && !c->version) print_banner();
         repl_run(L);
     } else if (c->script == 0 && !has_e && !c->version) {
         if (isatty(STDIN_FILENO)) {

@@ -359,7 +359,10 @@ void repl_run(lua_State *L)
     sigemptyset(&sa.sa_mask);
     sa.sa_handler = on_sigint;          /* no SA_RESTART: wake pselect/fgets */
     sigaction(SIGINT, &sa, &oldint);
+    /* SIGWINCH also arrives while a chunk runs: it must not break its
+     * reads and writes (pselect returns early all the same) */
     sa.sa_handler = on_sigwinch;
+    sa.sa_flags = SA_RESTART;
     sigaction(SIGWINCH, &sa, &oldwinch);
     if (use_readline) {
         readline_setup();

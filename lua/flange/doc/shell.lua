@@ -23,7 +23,7 @@ Example:
 
 Lines are edited with GNU readline (the usual Emacs keys; ~/.inputrc applies, with $if flange for settings of its own). Tab completes global names and keywords, the fields of a table after a dot (flange.profile.<Tab>) and the methods of an object after a colon (res:<Tab>); inside a string it completes file names.
 
-The history is kept across runs in the file named by FLANGE_HISTORY, else in $XDG_STATE_HOME/flange/history, else in ~/.local/state/flange/history; the directories are created. If the file cannot be written, the prompt says so once and carries on without it. A chunk of several lines is one history entry.
+When standard input is a terminal, the history is kept across runs in the file named by FLANGE_HISTORY, else in $XDG_STATE_HOME/flange/history, else in ~/.local/state/flange/history; the directories are created. If the file cannot be written, the prompt says so once and carries on without it. A chunk of several lines is one history entry.
 
 Ctrl-C while a chunk runs stops it (a simulation reports where it stopped) and returns to the prompt; at the prompt it drops the line being typed. Ctrl-D on an empty line leaves flange. The globals _PROMPT and _PROMPT2, when they are strings, replace the two prompts.]] },
 
