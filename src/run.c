@@ -11,6 +11,7 @@
 #include "run.h"
 
 const char *run_progname = "flange";
+int run_interrupted;
 
 static lua_State *globalL;
 
@@ -65,6 +66,7 @@ int run_docall(lua_State *L, int narg, int nres)
     sigaction(SIGINT, &sa, &old);
     status = lua_pcall(L, narg, nres, base);
     sigaction(SIGINT, &old, NULL);
+    run_interrupted = l_interrupted != 0;
     /* a hook set while only C code ran must not stop the next chunk */
     clear_interrupt(L);
     lua_remove(L, base);

@@ -14,6 +14,9 @@ extern const char *run_progname;
  * disposition in force before the call is restored after it. */
 int run_docall(lua_State *L, int narg, int nres);
 
+/* Non-zero if the last run_docall saw a SIGINT. */
+extern int run_interrupted;
+
 /* If status is not LUA_OK, print the message on top of the stack to
  * stderr (prefixed with run_progname) and pop it.  Returns status. */
 int run_report(lua_State *L, int status);

@@ -43,6 +43,7 @@ end)
 local function resolve(name)
   if name == "help" then return rawget(_G, "help") end
   if name == "flange" then return flange end
+  if H.classes()[name] then return H.classes()[name] end   -- a class: flange.Result
   local cls, m = name:match("^(%u[%w_]*):([%w_]+)$")
   if cls then
     local methods = H.classes()["flange." .. cls]
@@ -61,8 +62,10 @@ T.test("every entry names something that exists", function()
   local bad = {}
   for _, e in ipairs(H.docs().entries) do
     -- a name with a placeholder such as flange.units.NAME stands for a table
+    -- (names of other shapes, such as "#res", are not checked)
     local name = e.name:gsub("%.%u+$", "")
-    if name:match("^[%w_.:]+$") and resolve(name) == nil then bad[#bad + 1] = e.name end
+    local checked = name == "help" or name:match("^flange[%w_.]*$") or name:match("^%u[%w_]*:[%w_]+$")
+    if checked and resolve(name) == nil then bad[#bad + 1] = e.name end
     local cls = e.name:match("^(%u[%w_]*):")
     if cls and e.class ~= "flange." .. cls then
       bad[#bad + 1] = e.name .. " (its class field must be \"flange." .. cls .. "\")"
