@@ -231,13 +231,17 @@ static int read_plain(const char *prompt, char **out)
     return *out ? LINE_OK : LINE_EOF;
 }
 
+/* Push the prompt (_PROMPT or _PROMPT2 when set) and return it; it stays
+ * on the stack while in use. */
 static const char *get_prompt(lua_State *L, int firstline)
 {
-    const char *p;
-    lua_getglobal(L, firstline ? "_PROMPT" : "_PROMPT2");
-    p = lua_tostring(L, -1);
-    lua_pop(L, 1);    /* a string in a global stays alive while in use */
-    return p ? p : (firstline ? "> " : ">> ");
+    if (lua_getglobal(L, firstline ? "_PROMPT" : "_PROMPT2") == LUA_TNIL) {
+        lua_pop(L, 1);
+        lua_pushstring(L, firstline ? "> " : ">> ");
+    }
+    luaL_tolstring(L, -1, NULL);   /* tostring, as lua.c does */
+    lua_remove(L, -2);
+    return lua_tostring(L, -1);
 }
 
 /* Push the next line; LINE_OK, LINE_EOF or LINE_INTR. */
@@ -246,8 +250,6 @@ static int pushline(lua_State *L, int firstline)
     char *line = NULL;
     const char *prompt = get_prompt(L, firstline);
     int st;
-    lua_pushstring(L, prompt);    /* keep the prompt alive */
-    prompt = lua_tostring(L, -1);
     st = use_readline ? read_readline(prompt, &line) : read_plain(prompt, &line);
     lua_pop(L, 1);
     if (st != LINE_OK) return st;
