@@ -344,6 +344,12 @@ local function by_string(q)
     if last == q then found[#found + 1] = x end
   end
   if #found == 1 then return M.format_entry(found[1]) end
+  -- a name of Lua's own library, before searching the texts for it
+  if #found == 0 and q:match("^[%a_][%w_.]*$") then
+    local ok, v = pcall(load("return " .. q, "=help", "t", _G))
+    local lname = ok and v ~= nil and lua_name_of(v)
+    if lname then return lname .. " is part of Lua: see " .. MANUAL .. lname .. "\n" end
+  end
   -- a word in the names and summaries, else in the texts
   local lq = q:lower()
   for _, fields in ipairs{ { "name", "summary" }, { "text" } } do
@@ -364,11 +370,6 @@ local function by_string(q)
   end
   if #found > 0 then
     return string.format("Entries about %q:\n", q) .. table_of(found, usage_of) .. "\n"
-  end
-  local ok, v = pcall(load("return " .. q, "=help", "t", _G))
-  if ok and v ~= nil and q:match("^[%a_][%w_.]*$") then
-    local lname = lua_name_of(v)
-    if lname then return lname .. " is part of Lua: see " .. MANUAL .. lname .. "\n" end
   end
   return nil, string.format("help: nothing about %q; help() lists the topics", q)
 end
