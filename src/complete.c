@@ -5,14 +5,9 @@
 #include <lauxlib.h>
 
 #include "complete.h"
+#include "printvalue.h"
 
 #define MAX_HOPS 16   /* __index chains followed */
-
-static const char *const keywords[] = {
-    "and", "break", "do", "else", "elseif", "end", "false", "for",
-    "function", "goto", "if", "in", "local", "nil", "not", "or",
-    "repeat", "return", "then", "true", "until", "while", NULL
-};
 
 static int is_ident(const char *s, size_t len)
 {
@@ -133,7 +128,7 @@ static int collect(lua_State *L)
         lua_pushglobaltable(L);
         obj = lua_gettop(L);
         add_fields(L, obj, set, prefix, plen, 0, 0);
-        for (const char *const *k = keywords; *k; k++)
+        for (const char *const *k = pv_keywords; *k; k++)
             if (strncmp(*k, prefix, plen) == 0) {
                 lua_pushinteger(L, ' ');
                 lua_setfield(L, set, *k);

@@ -9,14 +9,15 @@
 
 struct pv_opts pv_defaults = { 3, 40, 80, 60 };
 
+const char *const pv_keywords[] = {
+    "and", "break", "do", "else", "elseif", "end", "false", "for",
+    "function", "goto", "if", "in", "local", "nil", "not", "or",
+    "repeat", "return", "then", "true", "until", "while", NULL
+};
+
 static int is_keyword(const char *s)
 {
-    static const char *const kw[] = {
-        "and", "break", "do", "else", "elseif", "end", "false", "for",
-        "function", "goto", "if", "in", "local", "nil", "not", "or",
-        "repeat", "return", "then", "true", "until", "while", NULL
-    };
-    for (const char *const *k = kw; *k; k++)
+    for (const char *const *k = pv_keywords; *k; k++)
         if (strcmp(s, *k) == 0) return 1;
     return 0;
 }

@@ -17,6 +17,9 @@ struct pv_opts {
  * prompt sets width to the terminal's. */
 extern struct pv_opts pv_defaults;
 
+/* Lua's reserved words, NULL-terminated (also offered by completion). */
+extern const char *const pv_keywords[];
+
 /* Push the rendering of the value at idx, as a value inside a table would
  * be shown (strings quoted).  May call __tostring, so run it protected. */
 void pv_push(lua_State *L, int idx, const struct pv_opts *o);
