@@ -389,7 +389,17 @@ local function by_value(v)
         local t = format_table(name, v)
         if t then return t end
       end
-      if d.byname[name] then return M.format_entry(d.byname[name]) end
+      if d.byname[name] then
+        -- one C function may serve several documented names (a method
+        -- shared by Wheelset and Truck): show every entry it has
+        local parts = {}
+        for _, f in ipairs(M.functions()) do
+          if f.value == v and d.byname[f.name] then
+            parts[#parts + 1] = M.format_entry(d.byname[f.name])
+          end
+        end
+        return table.concat(parts, "\n")
+      end
       return nil, string.format("help: %s has no documentation yet", name)
     end
     local lname = lua_name_of(v)
