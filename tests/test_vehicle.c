@@ -174,9 +174,9 @@ static void test_linear_truck_steady_state(void **state)
 }
 
 /* Mirror: curvature -kappa, state (-y, -psi), frame force -P give the
- * negated rates, exactly in real arithmetic.  With MODEL's Mg = W l psi
- * (t1 - t2), which is even under the mirror, this holds where Mg = 0: a
- * cone at any state, a flanged profile at zero yaw. */
+ * negated rates, exactly in real arithmetic (MODEL.md sec. 9 check 4), for
+ * a cone and for a flanged profile at any yaw: the yaw couple is
+ * W l psi |t1 - t2|, odd under the mirror (wheelset.c says why). */
 static void mirror_check(profile_t *prof, creep_t *law, double yaw_scale, uint64_t seed)
 {
     fixture_t fx;
@@ -208,7 +208,7 @@ static void test_mirror_symmetry(void **state)
 {
     (void)state;
     mirror_check(profile_conical(ALPHA), law_make(CREEP_COOPERRIDER, WS_F, WS_F, 0.3), 1, 21);
-    mirror_check(flanged_poly(), law_make(CREEP_POLACH, WS_F, 0.8 * WS_F, 0.3), 0, 22);
+    mirror_check(flanged_poly(), law_make(CREEP_POLACH, WS_F, 0.8 * WS_F, 0.3), 1, 22);
 }
 
 /* kL = kR = 0: each axle of the truck is a free wheelset at its own s */

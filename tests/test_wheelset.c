@@ -49,8 +49,18 @@ static void test_flanged_Fg_is_potential_gradient(void **state)
         /* truncation h^2 V'''/6 with V''' <~ W g''' <~ 2e4*80 here: < 3e-5
          * lbf; rounding 2.2e-16*W*r/h ~ 7e-6 lbf */
         NEAR(g.Fg, dV, 1e-4, "Fg = dV/dy");
-        NEAR(g.Mg, WS_W * WS_L * 0.01 * (g.t1 - g.t2), 1e-12 * WS_W, "Mg = W l psi (t1 - t2)");
+        /* the report's couple for y >= 0, its mirror image for y < 0 */
+        NEAR(g.Mg, WS_W * WS_L * 0.01 * fabs(g.t1 - g.t2), 1e-12 * WS_W, "Mg = W l psi |t1 - t2|");
+        if (y > 0) assert_true(g.Mg > 0);   /* destabilising: same sign as psi */
         RNEAR(g.N1, WS_W / cos(atan(g.t1)), 1e-14, "N1 cos(phi1) = W");
+    }
+    /* odd under the mirror, as a yaw couple must be */
+    for (double y = 0.05; y <= 0.55; y += 0.1) {
+        ws_geom_t gm;
+        assert_int_equal(wheelset_geometry(&ws, y, 0.01, &g), FL_OK);
+        assert_int_equal(wheelset_geometry(&ws, -y, -0.01, &gm), FL_OK);
+        NEAR(gm.Mg, -g.Mg, 1e-12 * WS_W, "Mg(-y, -psi) = -Mg(y, psi)");
+        NEAR(gm.Fg, -g.Fg, 1e-9 * WS_W, "Fg(-y) = -Fg(y)");
     }
     assert_int_equal(wheelset_geometry(&ws, NAN, 0, &g), FL_ENONFINITE);
     assert_int_equal(wheelset_geometry(&ws, 0, INFINITY, &g), FL_ENONFINITE);

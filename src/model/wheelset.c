@@ -23,7 +23,13 @@ int wheelset_geometry(const wheelset_t *ws, double y, double psi, ws_geom_t *g)
     g->N2 = W * sqrt(1 + tm * tm);
     /* r1 - r2 from the profile values directly: no cancellation against r */
     g->Fg = W * ((gp - gm) / l + y * (tp + tm) / l + (tp - tm));
-    g->Mg = W * l * psi * (tp - tm);
+    /* MODEL.md writes Mg = W l psi (t1 - t2) (the report's eq. 5).  That is
+     * even under the mirror y -> -y, psi -> -psi, but a yaw couple must be
+     * odd: it would destabilise yaw with the flange on one side and restore
+     * it with the flange on the other.  |t1 - t2| keeps the report's value
+     * for y >= 0 (contact climbing wheel 1, the usual case in a curve) and
+     * gives the mirrored couple for y < 0. */
+    g->Mg = W * l * psi * fabs(tp - tm);
     if (!isfinite(g->r1) || !isfinite(g->r2) || !isfinite(g->N1) ||
         !isfinite(g->N2) || !isfinite(g->Fg) || !isfinite(g->Mg))
         return FL_ENONFINITE;

@@ -47,7 +47,7 @@ Example:
 
   { name = "Wheelset:geometry", class = "flange.Wheelset", topic = "vehicles", usage = "ws:geometry(y [, psi])",
     summary = "rolling radii, contact slopes, normal and gravitational forces at y",
-    text = [[The contact geometry of MODEL.md sec. 2 at lateral displacement y and yaw psi (default 0), as a table with r1, r2 (rolling radii, wheel 1 on the +y side), t1, t2 (tangents of the contact angles), N1, N2 (normal forces, N*cos(phi) = W), Fg (the gravitational force, pushing toward the centreline: W*((r1 - r2)/l + y*(t1 + t2)/l + (t1 - t2))) and Mg (the gravitational yaw couple W*l*psi*(t1 - t2)). A contact off the profile is an error.
+    text = [[The contact geometry of MODEL.md sec. 2 at lateral displacement y and yaw psi (default 0), as a table with r1, r2 (rolling radii, wheel 1 on the +y side), t1, t2 (tangents of the contact angles), N1, N2 (normal forces, N*cos(phi) = W), Fg (the gravitational force, pushing toward the centreline: W*((r1 - r2)/l + y*(t1 + t2)/l + (t1 - t2))) and Mg (the gravitational yaw couple W*l*psi*|t1 - t2|: the report's W*l*psi*(t1 - t2) for y >= 0, mirrored for y < 0 so that the couple is odd under the mirror, as MODEL.md's symmetry check 4 needs). A contact off the profile is an error.
 
 Example:
   local g = ws:geometry(0.3)
