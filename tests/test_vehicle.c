@@ -12,14 +12,29 @@
 #define KL 2e4                  /* lbf/in */
 #define KR 5e6                  /* lbf in/rad */
 
-/* ---- counting allocator: every malloc in the process goes through here */
+/* ---- counting allocator: every malloc in the process goes through here.
+ * AddressSanitizer owns malloc and aborts if it is replaced, so under it
+ * the count comes from the sanitizer's allocation hook instead. */
+#if defined(__SANITIZE_ADDRESS__)
+#define COUNT_WITH_ASAN_HOOK 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define COUNT_WITH_ASAN_HOOK 1
+#endif
+#endif
+static long n_alloc;
+#ifdef COUNT_WITH_ASAN_HOOK
+#include <sanitizer/allocator_interface.h>
+static void count_malloc(const volatile void *p, size_t n) { (void)p; (void)n; n_alloc++; }
+static void count_free(const volatile void *p) { (void)p; }
+#else
 void *__libc_malloc(size_t);
 void *__libc_calloc(size_t, size_t);
 void *__libc_realloc(void *, size_t);
-static long n_alloc;
 void *malloc(size_t n) { n_alloc++; return __libc_malloc(n); }
 void *calloc(size_t n, size_t m) { n_alloc++; return __libc_calloc(n, m); }
 void *realloc(void *p, size_t n) { n_alloc++; return __libc_realloc(p, n); }
+#endif
 
 typedef struct fixture {
     profile_t *prof;
@@ -370,6 +385,9 @@ static void test_nothing_allocates(void **state)
 
 int main(void)
 {
+#ifdef COUNT_WITH_ASAN_HOOK
+    __sanitizer_install_malloc_and_free_hooks(count_malloc, count_free);
+#endif
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_linear_truck_rates_closed_form),
         cmocka_unit_test(test_linear_truck_rates_in_spiral),
