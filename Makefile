@@ -114,3 +114,45 @@ clean:
 .PHONY: man
 man: $(FLANGE)
 	$(FLANGE) -e 'require("flange.mkman").write("man/flange-lua.7")'
+
+# ---- robustness: sanitizers, valgrind, fuzzing (the robust block) --------
+# check-sanitize: the whole suite (cmocka, Lua and sh tests) against an
+#   ASan+UBSan build in build-asan (tests/run.sh gets FLANGE=build-asan/flange).
+# check-valgrind: the examples and the API tests under valgrind memcheck.
+# fuzz: each libFuzzer harness tests/fuzz/fuzz_*.c for FUZZ_SECONDS, built
+#   with the library in build-fuzz; crashes land in tests/fuzz/crashes/.
+.PHONY: check-sanitize check-valgrind fuzz fuzz-build fuzz-bin
+SAN_CC       ?= clang
+SAN_FLAGS    := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer \
+                -fno-sanitize-recover=all
+SAN_ENV      := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1 \
+                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+FUZZ_BUILD   := build-fuzz
+FUZZ_CFLAGS  := -O1 -g -fsanitize=fuzzer-no-link,address,undefined \
+                -fno-omit-frame-pointer -fno-sanitize-recover=all
+FUZZ_SECONDS ?= 60
+FUZZ_SRC     := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN     := $(FUZZ_SRC:tests/fuzz/%.c=$(BUILD)/fuzz/%)
+
+check-sanitize: setup
+	@$(SAN_ENV) $(MAKE) --no-print-directory BUILD=build-asan CC=$(SAN_CC) \
+	    CFLAGS="$(SAN_FLAGS)" check
+
+check-valgrind: setup
+	@$(MAKE) --no-print-directory all
+	@FLANGE=$(FLANGE) sh tests/valgrind.sh
+
+# (fuzz-bin is meant for the recursive call with BUILD=$(FUZZ_BUILD))
+fuzz-bin: $(FUZZ_BIN)
+
+$(BUILD)/fuzz/%: tests/fuzz/%.c $(BUILD)/libflange.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -fsanitize=fuzzer -o $@ $< $(BUILD)/libflange.a \
+	    $(LDFLAGS) $(DEP_LIBS) -lm
+
+fuzz-build: setup
+	@$(MAKE) --no-print-directory BUILD=$(FUZZ_BUILD) CC=$(SAN_CC) \
+	    CFLAGS="$(FUZZ_CFLAGS)" fuzz-bin
+
+fuzz: fuzz-build
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run.sh $(FUZZ_BUILD)

@@ -354,6 +354,29 @@ static void test_s1002_files(void **state)
     profile_data_free(&c);
 }
 
+/* Found by tests/fuzz/fuzz_profile_io: a SIMPACK header type too large
+ * for an int (undefined behaviour in the conversion) is no type at all,
+ * and points 1e-300 apart give a slope of about 1e300/1e-300 = inf,
+ * which evaluation reports as non-finite instead of returning it. */
+static void test_fuzz_findings(void **state)
+{
+    static const char *prw = "header.begin\ntype = 1e300\nheader.end\n"
+                             "point.begin\n1 1\n2 2\n3 3\npoint.end\n";
+    double u[] = { 0, 1e-300, 2e-300 }, g[] = { 0, 1, 0 }, v, d;
+    profile_read_opts_t o;
+    profile_data_t pd;
+    (void)state;
+    profile_read_defaults(&o);
+    assert_int_equal(read_text(prw, &o, &pd), FL_OK);
+    assert_int_equal(pd.simpack_type, -1);
+    assert_int_equal(pd.n, 3);
+    profile_data_free(&pd);
+    profile_t *p = table_or_fail(u, g, 3);
+    assert_int_equal(profile_table_eval(p, 0.5e-300, &v, &d), FL_ENONFINITE);
+    assert_int_equal(profile_eval(p, 0.5e-300, &v, &d), FL_ENONFINITE);
+    table_free(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -367,6 +390,7 @@ int main(void)
         cmocka_unit_test(test_read_errors),
         cmocka_unit_test(test_read_simpack_flags),
         cmocka_unit_test(test_s1002_files),
+        cmocka_unit_test(test_fuzz_findings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

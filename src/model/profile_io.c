@@ -297,7 +297,10 @@ static int read_simpack(char *buf, profile_data_t *d)
                     char *key = trim(line), *val = trim(eq + 1);
                     if (in_header) {
                         double x;
-                        if (strcmp(key, "type") == 0 && parse_number(val, &x))
+                        /* 0 rail, 1 wheel; anything else is no type (and a
+                         * huge number must not reach the int conversion) */
+                        if (strcmp(key, "type") == 0 && parse_number(val, &x) &&
+                            (x == 0 || x == 1))
                             d->simpack_type = (int)x;
                     } else if ((st = simpack_setting(&s, d, key, val, lineno))) {
                         return st;

@@ -113,7 +113,8 @@ int profile_table_eval(const profile_t *p, double u, double *g, double *dg)
         return FL_EOFFPROFILE;
     *g = v;
     *dg = d;
-    return FL_OK;
+    /* points closer than the slope can represent give an infinite g' */
+    return isfinite(v) && isfinite(d) ? FL_OK : FL_ENONFINITE;
 }
 
 void profile_table_release(profile_t *p)
