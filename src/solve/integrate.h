@@ -26,23 +26,37 @@ typedef struct integ_opts {
     double step;         /* RK4 step; initial step for adaptive methods */
     double every;        /* output spacing; <= 0 means every step */
     double rtol, atol;   /* adaptive methods */
-    double hmin;         /* smallest step before FL_ESTEP */
+    double hmin;         /* smallest step before FL_ESTEP; <= 0: automatic,
+                            INTEG_HMIN_REL * max(1, to - from) */
     volatile sig_atomic_t *interrupt;  /* checked every step; FL_EINTR */
 } integ_opts_t;
 
+#define INTEG_RTOL_DEFAULT 1e-6
+#define INTEG_ATOL_DEFAULT 1e-9
+#define INTEG_HMIN_REL     1e-10
+
 typedef struct integ_report {
-    double s;            /* where the run stopped (the end on success) */
+    double s;            /* where the run stopped (the end on success); for a
+                            failed right-hand side, the s it was evaluated at */
+    double h;            /* the last step size tried */
     size_t nsteps;       /* accepted steps */
-    size_t nevals;       /* right-hand-side evaluations */
+    size_t nevals;       /* right-hand-side evaluations (Jacobians included) */
+    size_t nout;         /* output points delivered */
     int status;
 } integ_report_t;
 
 /* Parse a method name ("rk4", "rkf45", ...); -1 if unknown. */
 int integ_method_from_name(const char *name);
 const char *integ_method_name(enum integ_method m);
+/* The names, space-separated, for error messages. */
+const char *integ_method_names(void);
+/* 1 for the methods that use rtol/atol. */
+int integ_method_adaptive(enum integ_method m);
 void integ_opts_default(integ_opts_t *o);
 
-/* Integrate x (dim values, updated in place) from o->from to o->to. */
+/* Integrate x (dim values, updated in place) from o->from to o->to
+ * (to >= from).  Returns FL_OK or the status that stopped the run (also in
+ * rep->status, with rep->s); FL_EINVAL for bad options, FL_ENOMEM. */
 int integ_run(integ_rhs rhs, void *ctx, size_t dim, double *x,
               const integ_opts_t *o, integ_out out, void *octx,
               integ_report_t *rep);
