@@ -1,0 +1,440 @@
+/* Result tables: column arrays grown geometrically, CSV/TSV output through
+ * a temporary file and rename, and streaming of rows to such a file. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "model/status.h"
+#include "model/result.h"
+
+#define RESULT_CAP0 64
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+static void stat_reset(result_stat_t *st)
+{
+    *st = (result_stat_t){ NAN, NAN, NAN, NAN, 0, 0, 0, NAN, NAN };
+}
+
+result_t *result_new(const char *const *names, size_t ncols)
+{
+    result_t *r;
+    if (!names || ncols == 0)
+        return NULL;
+    r = calloc(1, sizeof *r);
+    if (!r) return NULL;
+    r->ncols = ncols;
+    r->names = calloc(ncols, sizeof *r->names);
+    r->cols = calloc(ncols, sizeof *r->cols);
+    r->stats = malloc(ncols * sizeof *r->stats);
+    r->last = calloc(ncols, sizeof *r->last);
+    if (!r->names || !r->cols || !r->stats || !r->last) {
+        result_free(r);
+        return NULL;
+    }
+    for (size_t i = 0; i < ncols; i++) {
+        stat_reset(&r->stats[i]);
+        if (!names[i] || !(r->names[i] = dup_str(names[i]))) {
+            result_free(r);
+            return NULL;
+        }
+    }
+    return r;
+}
+
+void result_free(result_t *r)
+{
+    if (!r) return;
+    if (r->stream)
+        result_stream_abort(r);
+    for (size_t i = 0; i < r->ncols; i++) {
+        if (r->names) free(r->names[i]);
+        if (r->cols) free(r->cols[i]);
+    }
+    free(r->names);
+    free(r->cols);
+    free(r->stats);
+    free(r->last);
+    free(r->label);
+    free(r->stream_path);
+    free(r->stream_tmp);
+    free(r);
+}
+
+int result_set_label(result_t *r, const char *label)
+{
+    char *d = NULL;
+    if (label && !(d = dup_str(label)))
+        return FL_ENOMEM;
+    free(r->label);
+    r->label = d;
+    return FL_OK;
+}
+
+long result_col_index(const result_t *r, const char *name)
+{
+    for (size_t i = 0; name && i < r->ncols; i++)
+        if (strcmp(r->names[i], name) == 0)
+            return (long)i;
+    return -1;
+}
+
+const double *result_col(const result_t *r, const char *name)
+{
+    long i = result_col_index(r, name);
+    if (i < 0 || r->stream_path)
+        return NULL;
+    return r->cols[i] ? r->cols[i] : r->last;  /* a valid pointer for 0 rows */
+}
+
+const char *result_streamed(const result_t *r)
+{
+    return r->stream_path;
+}
+
+static void stats_add(result_t *r, const double *row, size_t irow)
+{
+    double key = row[0];
+    for (size_t j = 0; j < r->ncols; j++) {
+        result_stat_t *st = &r->stats[j];
+        double v = row[j];
+        if (!isfinite(v))
+            continue;
+        if (!(v >= st->min)) { st->min = v; st->imin = irow; st->kmin = key; }
+        if (!(v <= st->max)) { st->max = v; st->imax = irow; st->kmax = key; }
+        if (v >= 1) {
+            if (st->nge1++ == 0) st->kfirst1 = key;
+            st->klast1 = key;
+        }
+    }
+}
+
+const result_stat_t *result_stats(result_t *r)
+{
+    if (r->stat_rows > r->nrows) {
+        for (size_t j = 0; j < r->ncols; j++) stat_reset(&r->stats[j]);
+        r->stat_rows = 0;
+    }
+    if (!r->stream_path) {
+        /* in memory: bring the stats up to date row by row on demand, so
+         * appending stays as cheap as storing the values */
+        for (; r->stat_rows < r->nrows; r->stat_rows++) {
+            for (size_t j = 0; j < r->ncols; j++)
+                r->last[j] = r->cols[j][r->stat_rows];
+            stats_add(r, r->last, r->stat_rows);
+        }
+    }
+    return r->stats;
+}
+
+int result_key_order(result_t *r)
+{
+    const double *k;
+    int inc = 1, dec = 1;
+    if (r->key_rows == r->nrows && r->nrows > 0)
+        return r->key_order;
+    if (r->stream_path || r->nrows < 2)
+        return 1;
+    k = r->cols[0];
+    for (size_t i = 1; i < r->nrows && (inc || dec); i++) {
+        if (!(k[i] >= k[i - 1])) inc = 0;
+        if (!(k[i] <= k[i - 1])) dec = 0;
+    }
+    r->key_order = inc ? 1 : dec ? -1 : 0;
+    r->key_rows = r->nrows;
+    return r->key_order;
+}
+
+/* ---- formatting ---- */
+
+static int is_tsv(const char *path)
+{
+    size_t n = strlen(path);
+    return n >= 4 && strcasecmp(path + n - 4, ".tsv") == 0;
+}
+
+/* A header cell: quoted as RFC 4180 says when it holds the separator, a
+ * quote or a line break. */
+static int put_name(FILE *f, const char *name, char sep)
+{
+    if (!strchr(name, sep) && !strpbrk(name, "\"\r\n"))
+        return fputs(name, f) < 0 ? -1 : 0;
+    if (putc('"', f) == EOF) return -1;
+    for (const char *c = name; *c; c++) {
+        if (*c == '"' && putc('"', f) == EOF) return -1;
+        if (putc(*c, f) == EOF) return -1;
+    }
+    return putc('"', f) == EOF ? -1 : 0;
+}
+
+static int put_header(FILE *f, char *const *names, const size_t *idx,
+                      size_t n, char sep)
+{
+    for (size_t j = 0; j < n; j++) {
+        if (j && putc(sep, f) == EOF) return -1;
+        if (put_name(f, names[idx ? idx[j] : j], sep)) return -1;
+    }
+    return putc('\n', f) == EOF ? -1 : 0;
+}
+
+/* %.17g reads back to the same double. */
+static int put_row(FILE *f, const double *v, size_t n, char sep)
+{
+    for (size_t j = 0; j < n; j++) {
+        if (j && putc(sep, f) == EOF)
+            return -1;
+        if (fprintf(f, "%.17g", v[j]) < 0)
+            return -1;
+    }
+    return putc('\n', f) == EOF ? -1 : 0;
+}
+
+static void set_err(char *errbuf, size_t errlen, const char *path, int err)
+{
+    if (errbuf && errlen)
+        snprintf(errbuf, errlen, "cannot write '%s': %s", path, strerror(err));
+}
+
+/* Open the output for path: the file itself when it is a device or pipe,
+ * else a new temporary file in the same directory (*tmp gets its name).
+ * Returns NULL with errno set. */
+static FILE *open_out(const char *path, char **tmp, int *direct)
+{
+    struct stat sb;
+    const char *slash = strrchr(path, '/');
+    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
+    char *t;
+    int fd, err;
+    mode_t mask;
+    FILE *f;
+
+    *tmp = NULL;
+    *direct = 0;
+    if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
+        if (S_ISDIR(sb.st_mode)) {
+            errno = EISDIR;
+            return NULL;
+        }
+        *direct = 1;
+        return fopen(path, "w");
+    }
+    if (!(slash ? slash[1] : path[0])) {
+        errno = EISDIR;
+        return NULL;
+    }
+    t = malloc(strlen(path) + 16);
+    if (!t) { errno = ENOMEM; return NULL; }
+    memcpy(t, path, dlen);
+    sprintf(t + dlen, ".%s.XXXXXX", path + dlen);
+    fd = mkstemp(t);
+    if (fd < 0) {
+        err = errno;
+        free(t);
+        errno = err;
+        return NULL;
+    }
+    /* mkstemp makes the file 0600; give it the mode fopen would */
+    mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0 || !(f = fdopen(fd, "w"))) {
+        err = errno;
+        close(fd);
+        unlink(t);
+        free(t);
+        errno = err;
+        return NULL;
+    }
+    *tmp = t;
+    return f;
+}
+
+/* Flush, sync and close f; rename tmp to path.  On failure remove tmp.
+ * Returns 0 or an errno value. */
+static int finish_out(FILE *f, char *tmp, const char *path, int failed_errno)
+{
+    int err = failed_errno;
+    if (!err && fflush(f) != 0) err = errno;
+    if (!err && ferror(f)) err = EIO;
+    if (!err && tmp && fsync(fileno(f)) != 0) err = errno;
+    if (fclose(f) != 0 && !err) err = errno;
+    if (!err && tmp && rename(tmp, path) != 0) err = errno;
+    if (err && tmp) unlink(tmp);
+    return err;
+}
+
+int result_write(const result_t *r, const char *path,
+                 const char *const *names, size_t nnames,
+                 char *errbuf, size_t errlen)
+{
+    size_t n = names && nnames ? nnames : r->ncols;
+    size_t *idx = malloc(n * sizeof *idx);
+    double *row = malloc(n * sizeof *row);
+    char sep = is_tsv(path) ? '\t' : ',';
+    char *tmp = NULL;
+    int direct, err = 0;
+    FILE *f;
+
+    if (errbuf && errlen) errbuf[0] = '\0';
+    if (!idx || !row) {
+        free(idx); free(row);
+        if (errbuf && errlen) snprintf(errbuf, errlen, "out of memory");
+        return FL_ENOMEM;
+    }
+    if (r->stream_path) {
+        if (errbuf && errlen)
+            snprintf(errbuf, errlen, "the rows were streamed to '%s' and are "
+                     "not kept in memory", r->stream_path);
+        free(idx); free(row);
+        return FL_EINVAL;
+    }
+    for (size_t j = 0; j < n; j++) {
+        long c = names && nnames ? result_col_index(r, names[j]) : (long)j;
+        if (c < 0) {
+            if (errbuf && errlen)
+                snprintf(errbuf, errlen, "no column '%s'", names[j]);
+            free(idx); free(row);
+            return FL_EINVAL;
+        }
+        idx[j] = (size_t)c;
+    }
+    if (!(f = open_out(path, &tmp, &direct))) {
+        set_err(errbuf, errlen, path, errno);
+        free(idx); free(row);
+        return FL_EIO;
+    }
+    if (put_header(f, r->names, idx, n, sep))
+        err = errno ? errno : EIO;
+    for (size_t i = 0; !err && i < r->nrows; i++) {
+        for (size_t j = 0; j < n; j++)
+            row[j] = r->cols[idx[j]][i];
+        if (put_row(f, row, n, sep))
+            err = errno ? errno : EIO;
+    }
+    err = finish_out(f, tmp, path, err);
+    free(tmp);
+    free(idx);
+    free(row);
+    if (err) {
+        set_err(errbuf, errlen, path, err);
+        return FL_EIO;
+    }
+    return FL_OK;
+}
+
+/* ---- rows ---- */
+
+static int grow(result_t *r)
+{
+    size_t cap = r->cap ? 2 * r->cap : RESULT_CAP0;
+    if (cap < r->cap || cap > (size_t)-1 / sizeof(double))
+        return FL_ENOMEM;
+    /* a column that grew before a later one failed keeps its larger block;
+     * r->cap only changes once all have grown */
+    for (size_t j = 0; j < r->ncols; j++) {
+        double *c = realloc(r->cols[j], cap * sizeof *c);
+        if (!c) return FL_ENOMEM;
+        r->cols[j] = c;
+    }
+    r->cap = cap;
+    return FL_OK;
+}
+
+int result_append(result_t *r, const double *row)
+{
+    if (r->stream) {
+        if (r->stream_errno)
+            return FL_EIO;
+        errno = 0;
+        if (put_row(r->stream, row, r->ncols, r->stream_tsv ? '\t' : ',')) {
+            r->stream_errno = errno ? errno : EIO;
+            return FL_EIO;
+        }
+        stats_add(r, row, r->nrows);
+        memcpy(r->last, row, r->ncols * sizeof *row);
+        r->nrows++;
+        r->stat_rows = r->nrows;
+        return FL_OK;
+    }
+    if (r->stream_path)
+        return FL_EINVAL;    /* a closed stream takes no more rows */
+    if (r->nrows == r->cap && grow(r) != FL_OK)
+        return FL_ENOMEM;
+    for (size_t j = 0; j < r->ncols; j++)
+        r->cols[j][r->nrows] = row[j];
+    r->nrows++;
+    return FL_OK;
+}
+
+/* ---- streaming ---- */
+
+int result_stream_open(result_t *r, const char *path, char *errbuf, size_t errlen)
+{
+    FILE *f;
+    char *tmp;
+    int direct;
+    if (errbuf && errlen) errbuf[0] = '\0';
+    if (r->nrows || r->stream || r->stream_path) {
+        if (errbuf && errlen)
+            snprintf(errbuf, errlen, "a result can only stream from its first row");
+        return FL_EINVAL;
+    }
+    if (!(r->stream_path = dup_str(path))) {
+        if (errbuf && errlen) snprintf(errbuf, errlen, "out of memory");
+        return FL_ENOMEM;
+    }
+    if (!(f = open_out(path, &tmp, &direct))) {
+        set_err(errbuf, errlen, path, errno);
+        free(r->stream_path);
+        r->stream_path = NULL;
+        return FL_EIO;
+    }
+    r->stream = f;
+    r->stream_tmp = tmp;
+    r->stream_direct = direct;
+    r->stream_tsv = is_tsv(path);
+    r->stream_errno = 0;
+    errno = 0;
+    if (put_header(f, r->names, NULL, r->ncols, r->stream_tsv ? '\t' : ','))
+        r->stream_errno = errno ? errno : EIO;
+    return FL_OK;
+}
+
+int result_stream_close(result_t *r, char *errbuf, size_t errlen)
+{
+    int err;
+    if (errbuf && errlen) errbuf[0] = '\0';
+    if (!r->stream)
+        return r->stream_path ? FL_OK : FL_EINVAL;
+    err = finish_out(r->stream, r->stream_tmp, r->stream_path, r->stream_errno);
+    r->stream = NULL;
+    free(r->stream_tmp);
+    r->stream_tmp = NULL;
+    if (err) {
+        set_err(errbuf, errlen, r->stream_path, err);
+        r->stream_errno = err;
+        return FL_EIO;
+    }
+    return FL_OK;
+}
+
+void result_stream_abort(result_t *r)
+{
+    if (!r->stream)
+        return;
+    fclose(r->stream);
+    r->stream = NULL;
+    if (r->stream_tmp) unlink(r->stream_tmp);
+    free(r->stream_tmp);
+    r->stream_tmp = NULL;
+}

@@ -1,0 +1,422 @@
+/* Result tables: storage, statistics, CSV/TSV files that read back exactly,
+ * failures that leave nothing behind, and streaming equal to writing. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "model/status.h"
+#include "model/result.h"
+
+static char dir[64];
+static char path[256];
+
+static const char *in_dir(const char *name)
+{
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    return path;
+}
+
+/* Number of entries in the test directory (temporary files included). */
+static int entries(void)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+    assert_non_null(d);
+    while ((e = readdir(d)))
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+            n++;
+    closedir(d);
+    return n;
+}
+
+static void clear_dir(void)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char p[512];
+    while ((e = readdir(d)))
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+            snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+            unlink(p);
+        }
+    closedir(d);
+}
+
+static char *slurp(const char *p)
+{
+    FILE *f = fopen(p, "rb");
+    char *buf;
+    long n;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    rewind(f);
+    buf = malloc((size_t)n + 1);
+    assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    strcpy(dir, "/tmp/flange-result-XXXXXX");
+    return mkdtemp(dir) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    clear_dir();
+    return rmdir(dir);
+}
+
+static const char *const names3[] = { "s", "y1", "psi1" };
+
+static result_t *sample(size_t nrows)
+{
+    result_t *r = result_new(names3, 3);
+    assert_non_null(r);
+    for (size_t i = 0; i < nrows; i++) {
+        double s = (double)i;
+        double row[3] = { s, sin(s) / 3, 1e-3 * cos(s) };
+        assert_int_equal(result_append(r, row), FL_OK);
+    }
+    return r;
+}
+
+static void append_and_grow(void **state)
+{
+    result_t *r = sample(1000);
+    (void)state;
+    assert_int_equal(r->nrows, 1000);
+    assert_true(r->cap >= 1000 && r->cap < 2000);   /* doubling */
+    assert_int_equal(result_col_index(r, "psi1"), 2);
+    assert_int_equal(result_col_index(r, "psi2"), -1);
+    assert_null(result_col(r, "nope"));
+    for (size_t i = 0; i < 1000; i++) {
+        assert_true(result_col(r, "s")[i] == (double)i);
+        assert_true(result_col(r, "y1")[i] == sin((double)i) / 3);
+    }
+    assert_null(result_streamed(r));
+    assert_int_equal(result_set_label(r, "rk4, step 1"), FL_OK);
+    assert_string_equal(r->label, "rk4, step 1");
+    result_free(r);
+    result_free(NULL);
+    assert_null(result_new(NULL, 3));
+    assert_null(result_new(names3, 0));
+}
+
+/* Extremes with their keys and rows; NaN ignored; values >= 1 counted. */
+static void statistics(void **state)
+{
+    result_t *r = result_new(names3, 3);
+    const double rows[][3] = {
+        { 0, 0.5, NAN }, { 1, 1.0, -2 }, { 2, -0.25, 3 }, { 3, 1.5, 0 }, { 4, 0.9, 1 },
+    };
+    const result_stat_t *st;
+    (void)state;
+    for (size_t i = 0; i < 5; i++)
+        assert_int_equal(result_append(r, rows[i]), FL_OK);
+    st = result_stats(r);
+    assert_true(st[1].max == 1.5 && st[1].imax == 3 && st[1].kmax == 3);
+    assert_true(st[1].min == -0.25 && st[1].imin == 2 && st[1].kmin == 2);
+    assert_int_equal(st[1].nge1, 2);
+    assert_true(st[1].kfirst1 == 1 && st[1].klast1 == 3);
+    assert_true(st[2].min == -2 && st[2].max == 3 && st[2].nge1 == 2);
+    assert_true(st[2].kfirst1 == 2 && st[2].klast1 == 4);
+    assert_int_equal(result_key_order(r), 1);
+    /* more rows: the stats follow */
+    assert_int_equal(result_append(r, (double[]){ 5, 7, -9 }), FL_OK);
+    st = result_stats(r);
+    assert_true(st[1].max == 7 && st[1].imax == 5 && st[2].min == -9);
+    result_free(r);
+
+    r = result_new(names3, 3);
+    for (int i = 0; i < 4; i++)
+        result_append(r, (double[]){ 10 - i, 0, 0 });
+    assert_int_equal(result_key_order(r), -1);
+    result_append(r, (double[]){ 20, 0, 0 });
+    assert_int_equal(result_key_order(r), 0);
+    result_free(r);
+}
+
+/* Every value reads back with strtod to the same double (%.17g has enough
+ * digits for any double), including subnormals, -0 and huge values. */
+static void csv_round_trip(void **state)
+{
+    const double v[] = { 0.1, 1.0 / 3, -0.0, 5e-324, 1.7976931348623157e308,
+                         123456789.12345679, -2.5e-17, M_PI, 1e22, 0 };
+    const size_t n = sizeof v / sizeof v[0];
+    result_t *r = result_new(names3, 3);
+    char err[256], *text, *line, *save;
+    size_t k = 0, nl = 0;
+    (void)state;
+    for (size_t i = 0; i < n; i++)
+        result_append(r, (double[]){ (double)i, v[i], -v[n - 1 - i] });
+    assert_int_equal(result_write(r, in_dir("a.csv"), NULL, 0, err, sizeof err), FL_OK);
+    assert_int_equal(entries(), 1);
+    text = slurp(in_dir("a.csv"));
+    for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save), nl++) {
+        if (nl == 0) {
+            assert_string_equal(line, "s,y1,psi1");
+            continue;
+        }
+        char *p = line, *end;
+        for (size_t j = 0; j < 3; j++) {
+            double x = strtod(p, &end), want = j == 0 ? (double)k : j == 1 ? v[k] : -v[n - 1 - k];
+            assert_true(end > p);
+            assert_memory_equal(&x, &want, sizeof x);   /* bit for bit */
+            p = end + (j < 2);
+            if (j < 2) assert_true(end[0] == ',');
+        }
+        assert_true(*p == '\0');
+        k++;
+    }
+    assert_int_equal(k, n);
+    free(text);
+    /* a second write replaces the file, with the mode a new file gets */
+    {
+        struct stat sb;
+        mode_t mask = umask(022);
+        assert_int_equal(result_write(r, in_dir("a.csv"), NULL, 0, err, sizeof err), FL_OK);
+        assert_int_equal(stat(in_dir("a.csv"), &sb), 0);
+        assert_int_equal(sb.st_mode & 0777, 0644);
+        umask(mask);
+    }
+    assert_int_equal(entries(), 1);
+    result_free(r);
+    clear_dir();
+}
+
+static void tsv_and_named_columns(void **state)
+{
+    result_t *r = sample(3);
+    const char *pick[] = { "psi1", "s" };
+    const char *bad[] = { "s", "psi9" };
+    char err[256], *text;
+    (void)state;
+    assert_int_equal(result_write(r, in_dir("b.tsv"), NULL, 0, err, sizeof err), FL_OK);
+    text = slurp(in_dir("b.tsv"));
+    assert_true(strncmp(text, "s\ty1\tpsi1\n0\t0\t0.001\n1\t", 20) == 0);
+    free(text);
+    assert_int_equal(result_write(r, in_dir("c.TSV"), pick, 2, err, sizeof err), FL_OK);
+    text = slurp(in_dir("c.TSV"));
+    assert_true(strncmp(text, "psi1\ts\n0.001\t0\n", 15) == 0);
+    free(text);
+    assert_int_equal(result_write(r, in_dir("d.csv"), pick, 2, err, sizeof err), FL_OK);
+    text = slurp(in_dir("d.csv"));
+    assert_true(strncmp(text, "psi1,s\n0.001,0\n", 15) == 0);
+    free(text);
+    assert_int_equal(entries(), 3);
+    assert_int_equal(result_write(r, in_dir("e.csv"), bad, 2, err, sizeof err), FL_EINVAL);
+    assert_non_null(strstr(err, "psi9"));
+    assert_int_equal(entries(), 3);
+    result_free(r);
+    clear_dir();
+}
+
+/* Names holding the separator or quotes are quoted as RFC 4180 says. */
+static void quoted_header(void **state)
+{
+    const char *names[] = { "s", "a,b", "say \"hi\"" };
+    result_t *r = result_new(names, 3);
+    char err[256], *text;
+    (void)state;
+    result_append(r, (double[]){ 1, 2, 3 });
+    assert_int_equal(result_write(r, in_dir("q.csv"), NULL, 0, err, sizeof err), FL_OK);
+    text = slurp(in_dir("q.csv"));
+    assert_string_equal(text, "s,\"a,b\",\"say \"\"hi\"\"\"\n1,2,3\n");
+    free(text);
+    result_free(r);
+    clear_dir();
+}
+
+static void write_failures(void **state)
+{
+    result_t *r = sample(10);
+    char err[512], want[512];
+    struct stat sb;
+    (void)state;
+    /* a missing directory: the message has the path and the OS reason */
+    assert_int_equal(result_write(r, in_dir("no/such/x.csv"), NULL, 0, err, sizeof err), FL_EIO);
+    snprintf(want, sizeof want, "cannot write '%s': %s", in_dir("no/such/x.csv"), strerror(ENOENT));
+    assert_string_equal(err, want);
+    /* a directory as the target */
+    assert_int_equal(result_write(r, dir, NULL, 0, err, sizeof err), FL_EIO);
+    assert_non_null(strstr(err, strerror(EISDIR)));
+    assert_int_equal(entries(), 0);
+    /* a full device is written directly, and its error is reported */
+    assert_int_equal(result_write(r, "/dev/full", NULL, 0, err, sizeof err), FL_EIO);
+    assert_non_null(strstr(err, strerror(ENOSPC)));
+    assert_int_equal(stat("/dev/full", &sb), 0);
+    assert_true(S_ISCHR(sb.st_mode));
+    /* /dev/null is a device too: written, never replaced */
+    assert_int_equal(result_write(r, "/dev/null", NULL, 0, err, sizeof err), FL_OK);
+    assert_int_equal(stat("/dev/null", &sb), 0);
+    assert_true(S_ISCHR(sb.st_mode));
+    result_free(r);
+}
+
+/* A read-only directory refuses the temporary file (root is not refused,
+ * so the check only runs as an ordinary user). */
+static void read_only_dir(void **state)
+{
+    result_t *r = sample(10);
+    char err[512];
+    (void)state;
+    if (geteuid() == 0) {
+        result_free(r);
+        skip();
+    }
+    assert_int_equal(chmod(dir, 0555), 0);
+    assert_int_equal(result_write(r, in_dir("x.csv"), NULL, 0, err, sizeof err), FL_EIO);
+    assert_non_null(strstr(err, strerror(EACCES)));
+    assert_int_equal(chmod(dir, 0755), 0);
+    assert_int_equal(entries(), 0);
+    result_free(r);
+}
+
+/* A write that fails half-way (the file-size limit, which binds root too)
+ * leaves neither a partial file nor a temporary, and an existing file
+ * keeps its old contents. */
+static void partial_write_leaves_nothing(void **state)
+{
+    result_t *big = sample(20000), *small = sample(2);
+    struct rlimit old, lim;
+    char err[512], *before, *after;
+    (void)state;
+    assert_int_equal(result_write(small, in_dir("keep.csv"), NULL, 0, err, sizeof err), FL_OK);
+    before = slurp(in_dir("keep.csv"));
+    signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &old);
+    lim = old;
+    lim.rlim_cur = 10000;
+    assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+    assert_int_equal(result_write(big, in_dir("new.csv"), NULL, 0, err, sizeof err), FL_EIO);
+    assert_non_null(strstr(err, strerror(EFBIG)));
+    assert_int_equal(result_write(big, in_dir("keep.csv"), NULL, 0, err, sizeof err), FL_EIO);
+    setrlimit(RLIMIT_FSIZE, &old);
+    signal(SIGXFSZ, SIG_DFL);
+    assert_int_equal(entries(), 1);
+    after = slurp(in_dir("keep.csv"));
+    assert_string_equal(before, after);
+    free(before);
+    free(after);
+    result_free(big);
+    result_free(small);
+    clear_dir();
+}
+
+/* A streamed result writes the same bytes as an in-memory one written at
+ * the end; while open only a hidden temporary exists; stats agree. */
+static void streaming(void **state)
+{
+    result_t *mem = sample(5000), *str = result_new(names3, 3);
+    char err[512], *a, *b;
+    const result_stat_t *sm, *ss;
+    (void)state;
+    assert_int_equal(result_stream_open(str, in_dir("s.csv"), err, sizeof err), FL_OK);
+    for (size_t i = 0; i < mem->nrows; i++) {
+        double row[3] = { mem->cols[0][i], mem->cols[1][i], mem->cols[2][i] };
+        assert_int_equal(result_append(str, row), FL_OK);
+    }
+    assert_int_equal(entries(), 1);
+    assert_int_equal(access(in_dir("s.csv"), F_OK), -1);
+    assert_int_equal(result_stream_close(str, err, sizeof err), FL_OK);
+    assert_int_equal(result_write(mem, in_dir("m.csv"), NULL, 0, err, sizeof err), FL_OK);
+    assert_int_equal(entries(), 2);
+    a = slurp(in_dir("s.csv"));
+    b = slurp(in_dir("m.csv"));
+    assert_string_equal(a, b);
+    free(a);
+    free(b);
+    assert_int_equal(str->nrows, 5000);
+    assert_int_equal(str->cap, 0);             /* no rows in memory */
+    assert_null(result_col(str, "y1"));
+    assert_string_equal(result_streamed(str), in_dir("s.csv"));
+    assert_true(str->last[0] == 4999);
+    sm = result_stats(mem);
+    ss = result_stats(str);
+    for (int j = 0; j < 3; j++) {
+        assert_true(sm[j].max == ss[j].max && sm[j].imax == ss[j].imax);
+        assert_true(sm[j].min == ss[j].min && sm[j].kmin == ss[j].kmin);
+    }
+    assert_int_equal(result_write(str, in_dir("t.csv"), NULL, 0, err, sizeof err), FL_EINVAL);
+    assert_non_null(strstr(err, "streamed"));
+    assert_int_equal(result_append(str, (double[]){ 1, 2, 3 }), FL_EINVAL);
+    /* a result with rows cannot start streaming */
+    assert_int_equal(result_stream_open(mem, in_dir("u.csv"), err, sizeof err), FL_EINVAL);
+    result_free(mem);
+    result_free(str);
+    clear_dir();
+}
+
+static void stream_abort_and_failure(void **state)
+{
+    result_t *r = result_new(names3, 3);
+    struct rlimit old, lim;
+    char err[512];
+    int st = FL_OK;
+    (void)state;
+    /* abandoned: nothing left */
+    assert_int_equal(result_stream_open(r, in_dir("x.csv"), err, sizeof err), FL_OK);
+    result_append(r, (double[]){ 1, 2, 3 });
+    assert_int_equal(entries(), 1);
+    result_free(r);
+    assert_int_equal(entries(), 0);
+    /* a missing directory fails at once */
+    r = result_new(names3, 3);
+    assert_int_equal(result_stream_open(r, in_dir("no/x.csv"), err, sizeof err), FL_EIO);
+    assert_non_null(strstr(err, strerror(ENOENT)));
+    assert_null(result_streamed(r));
+    /* a write failure shows at an append or at the close, and the
+     * temporary goes */
+    assert_int_equal(result_stream_open(r, in_dir("y.csv"), err, sizeof err), FL_OK);
+    signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &old);
+    lim = old;
+    lim.rlim_cur = 10000;
+    setrlimit(RLIMIT_FSIZE, &lim);
+    for (int i = 0; i < 5000 && st == FL_OK; i++)
+        st = result_append(r, (double[]){ i, 1.0 / 3, 2.0 / 3 });
+    assert_int_equal(st, FL_EIO);
+    assert_int_equal(result_stream_close(r, err, sizeof err), FL_EIO);
+    setrlimit(RLIMIT_FSIZE, &old);
+    signal(SIGXFSZ, SIG_DFL);
+    assert_non_null(strstr(err, strerror(EFBIG)));
+    assert_int_equal(entries(), 0);
+    result_free(r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(append_and_grow),
+        cmocka_unit_test(statistics),
+        cmocka_unit_test(csv_round_trip),
+        cmocka_unit_test(tsv_and_named_columns),
+        cmocka_unit_test(quoted_header),
+        cmocka_unit_test(write_failures),
+        cmocka_unit_test(read_only_dir),
+        cmocka_unit_test(partial_write_leaves_nothing),
+        cmocka_unit_test(streaming),
+        cmocka_unit_test(stream_abort_and_failure),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
