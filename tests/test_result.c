@@ -117,6 +117,19 @@ static void append_and_grow(void **state)
     assert_int_equal(result_set_label(r, "rk4, step 1"), FL_OK);
     assert_string_equal(r->label, "rk4, step 1");
     result_free(r);
+    /* a reserved size is exact; beyond it growth doubles */
+    r = result_new(names3, 3);
+    assert_int_equal(result_reserve(r, 1000), FL_OK);
+    assert_int_equal(r->cap, 1000);
+    for (int i = 0; i < 1000; i++)
+        result_append(r, (double[]){ i, 0, 0 });
+    assert_int_equal(r->cap, 1000);
+    result_append(r, (double[]){ 1000, 0, 0 });
+    assert_int_equal(r->cap, 2000);
+    assert_int_equal(result_reserve(r, 10), FL_OK);
+    assert_int_equal(r->cap, 2000);
+    assert_true(r->cols[0][1000] == 1000 && r->cols[0][999] == 999);
+    result_free(r);
     result_free(NULL);
     assert_null(result_new(NULL, 3));
     assert_null(result_new(names3, 0));

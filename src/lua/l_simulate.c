@@ -696,6 +696,13 @@ static int l_simulate(lua_State *L)
         wpath = push_outpath(L, wpath);
         if (result_stream_open(box->r, wpath, err, sizeof err) != FL_OK)
             return luaL_error(L, FN ": field 'write': %s", err);
+    } else {
+        /* the row count is known in advance (unless rows follow adaptive
+         * steps): reserve it, so the columns are neither copied nor
+         * over-allocated as they grow; failing that, they still grow */
+        double n = (o.to - o.from) / (o.every > 0 ? o.every : o.step) + 2;
+        if (o.every > 0 || o.method == INTEG_RK4)
+            result_reserve(box->r, n < 4e6 ? (size_t)n : (size_t)4e6);
     }
 
     l_callback_enter(L);

@@ -334,10 +334,9 @@ int result_write(const result_t *r, const char *path,
 
 /* ---- rows ---- */
 
-static int grow(result_t *r)
+static int grow_to(result_t *r, size_t cap)
 {
-    size_t cap = r->cap ? 2 * r->cap : RESULT_CAP0;
-    if (cap < r->cap || cap > (size_t)-1 / sizeof(double))
+    if (cap > (size_t)-1 / sizeof(double))
         return FL_ENOMEM;
     /* a column that grew before a later one failed keeps its larger block;
      * r->cap only changes once all have grown */
@@ -348,6 +347,19 @@ static int grow(result_t *r)
     }
     r->cap = cap;
     return FL_OK;
+}
+
+static int grow(result_t *r)
+{
+    size_t cap = r->cap ? 2 * r->cap : RESULT_CAP0;
+    return cap < r->cap ? FL_ENOMEM : grow_to(r, cap);
+}
+
+int result_reserve(result_t *r, size_t n)
+{
+    if (r->stream || r->stream_path || n <= r->cap)
+        return FL_OK;
+    return grow_to(r, n);
 }
 
 int result_append(result_t *r, const double *row)

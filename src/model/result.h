@@ -39,6 +39,10 @@ result_t *result_new(const char *const *names, size_t ncols);
 void result_free(result_t *r);
 /* FL_OK, FL_ENOMEM, or FL_EIO for a failed streamed write (stream_errno). */
 int result_append(result_t *r, const double *row);
+/* Make room for at least n rows in all (no-op when streaming or when there
+ * is room): a producer that knows its row count avoids the copies and the
+ * slack of geometric growth.  FL_OK or FL_ENOMEM (nothing lost). */
+int result_reserve(result_t *r, size_t n);
 /* Column index, or -1. */
 long result_col_index(const result_t *r, const char *name);
 /* The column's storage (nrows values), or NULL (also when streamed). */
