@@ -139,12 +139,12 @@ end)
 -- track at y = r l/(R alpha) = 0.75 in, but the creep force cannot hold the
 -- flange's gravitational force beyond the y where Fg = mu (N1 + N2): the
 -- wheelset slides out to there and is pinned.  Pinned, it cannot steer:
--- psi grows (about kappa - alpha y/(r l) per inch) until the yaw guard
--- stops the run.  Gross sliding under the saturating law is stiff, so the
--- run uses an implicit method.  The lateral creep force falls short of
--- mu (N1 + N2) by the longitudinal creepages' share, which shrinks as psi
--- grows; at the end it is below 1e-3 of the force, and dFg/dy there puts y
--- within 1e-3 in of y_pin.
+-- psi grows until the yaw guard stops the run.  Gross sliding under the
+-- saturating law is stiff, so the run uses an implicit method.
+-- Tolerance of the pinned y: the lateral creep force falls short of
+-- mu (N1 + N2) by the longitudinal creepages' share, 1 - vy/v, about
+-- (vx/vy)^2/2 = 2e-3 here, and dFg/dy = 1.9e5 lbf/in at the flange turns
+-- that into 1e-4 in: allow 2e-4 in.
 T.test("flanged wheelset on a too-tight curve is pinned, yaws, and the guard stops it", function()
   local mu = 0.2
   local ws = flanged_wheelset(mu)
@@ -165,8 +165,7 @@ T.test("flanged wheelset on a too-tight curve is pinned, yaws, and the guard sto
   local trk = flange.track{ radius = R, length = 20000 }
   local rows = {}
   local err = T.raises(function()
-    flange.simulate(ws, trk, { method = "bsimp", every = 10, psi_max = 0.05,
-                               write = nil })
+    flange.simulate(ws, trk, { method = "bsimp", every = 10, psi_max = 0.05 })
   end, "flange.simulate: at s = ", "the yaw angle exceeded the small-angle limit", "psi1", "0.05")
   local s_stop = tonumber(err:match("at s = ([%d.e+-]+)"))
   T.truthy(s_stop and s_stop > 100 and s_stop < 20000, "the stop is somewhere on the curve: " .. err)
@@ -174,16 +173,27 @@ T.test("flanged wheelset on a too-tight curve is pinned, yaws, and the guard sto
   -- the same run up to just before the stop, to look at it
   local res = flange.simulate(ws, trk, { method = "bsimp", every = 10, to = s_stop - 20, psi_max = 0.05 })
   local e = res:last()
-  T.near(e.y1, y_pin, 1e-3, "pinned at y_pin")
+  T.near(e.y1, y_pin, 2e-4, "pinned at y_pin")
   T.truthy(e.adh11 > 0.999 and e.adh12 > 0.999, "both wheels slide")
   T.truthy(tostring(res):find("sliding", 1, true), "the summary says the wheels slid")
   local half = res:at(s_stop / 2)
   T.truthy(math.abs(e.psi1) > math.abs(half.psi1) + 0.01, "psi grows")
 
-  -- RK4 at the same step cannot follow gross sliding: it fails (or would
-  -- need a step thousands of times shorter)
-  T.raises(function() flange.simulate(ws, trk, { step = 1, every = 10, to = s_stop - 20 }) end,
-           "flange.simulate: at s = ")
+  -- msbdf agrees on where the guard trips (to a few steps of its own)
+  local err2 = T.raises(function()
+    flange.simulate(ws, trk, { method = "msbdf", every = 10, psi_max = 0.05 })
+  end, "small-angle limit")
+  T.near(tonumber(err2:match("at s = ([%d.e+-]+)")), s_stop, 1, "msbdf's stop")
+
+  -- RK4 at the same step cannot follow gross sliding: it goes unstable as
+  -- the wheels saturate and is stopped long before the real stop, in a
+  -- state far from the pinned one.  (An explicit method must keep to its
+  -- stability limit: rkf45 takes some 380 000 steps for these 680 in,
+  -- bsimp about 90.)
+  local err3 = T.raises(function()
+    flange.simulate(ws, trk, { step = 1, every = 10, psi_max = 0.05 })
+  end, "flange.simulate: at s = ")
+  T.truthy(tonumber(err3:match("at s = ([%d.e+-]+)")) < s_stop / 2, "rk4 fails early: " .. err3)
 end)
 
 T.done()
