@@ -129,6 +129,25 @@ static int emit(integ_out out, void *octx, double s, const double *x,
     return st;
 }
 
+/* After an accepted step to s: count it, check the state, and deliver the
+ * output point if s is one (or every step is one). */
+static int accepted(sched_t *p, const integ_opts_t *o, integ_out out,
+                    void *octx, double s, const double *x, size_t dim,
+                    integ_report_t *rep)
+{
+    int st;
+    rep->nsteps++;
+    if (!all_finite(x, dim))
+        return fail(rep, FL_ENONFINITE, s);
+    if (s == p->next || o->every <= 0) {
+        if ((st = emit(out, octx, s, x, rep)) != FL_OK)
+            return fail(rep, st, s);
+        if (s == p->next)
+            sched_advance(p);
+    }
+    return FL_OK;
+}
+
 /* ---- classical RK4 ---- */
 
 static int run_rk4(integ_rhs rhs, void *ctx, size_t dim, double *x,
@@ -177,13 +196,8 @@ static int run_rk4(integ_rhs rhs, void *ctx, size_t dim, double *x,
         for (size_t i = 0; i < dim; i++)
             x[i] += hh / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);
         s = target;
-        rep->nsteps++;
-        if (!all_finite(x, dim)) { st = fail(rep, FL_ENONFINITE, s); goto done; }
-        if (s == p.next || o->every <= 0) {
-            if ((st = emit(out, octx, s, x, rep)) != FL_OK) { fail(rep, st, s); goto done; }
-            if (s == p.next)
-                sched_advance(&p);
-        }
+        if ((st = accepted(&p, o, out, octx, s, x, dim, rep)) != FL_OK)
+            goto done;
     }
     rep->s = s;
 done:
@@ -336,8 +350,6 @@ static int run_gsl(integ_rhs rhs, void *ctx, size_t dim, double *x,
             st = fail(rep, FL_ESTEP, s0);
             goto done;
         }
-        rep->nsteps++;
-        if (!all_finite(x, dim)) { st = fail(rep, FL_ENONFINITE, s); goto done; }
         if (s == p.next) {
             /* the last step was clamped to land on the output point: carry
              * on with the step in use before, unless GSL had to shrink it */
@@ -348,11 +360,8 @@ static int run_gsl(integ_rhs rhs, void *ctx, size_t dim, double *x,
             rep->h = d->e->last_step;
             goto done;
         }
-        if (s == p.next || o->every <= 0) {
-            if ((st = emit(out, octx, s, x, rep)) != FL_OK) { fail(rep, st, s); goto done; }
-            if (s == p.next)
-                sched_advance(&p);
-        }
+        if ((st = accepted(&p, o, out, octx, s, x, dim, rep)) != FL_OK)
+            goto done;
     }
     rep->s = s;
 done:
