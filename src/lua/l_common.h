@@ -33,6 +33,40 @@ extern volatile sig_atomic_t l_interrupted;
 void l_callback_enter(lua_State *L);
 lua_State *l_callback_state(void);
 
+/* Calling Lua functions from core callbacks (l_callback.c).  The owner
+ * keeps the function alive (a user value) and registers it under a stable
+ * C address, its key; l_callback_call runs it in l_callback_state() under
+ * lua_pcall with nargs numbers and expects nres finite numbers back.  On
+ * any failure it stores a message naming `what` and returns FL_ECALLBACK;
+ * l_callback_message() then gives that text (for simulate, steady...). */
+void l_callback_register(lua_State *L, const void *key, int idx);
+int l_callback_call(const void *key, const char *what, const double *args,
+                    int nargs, double *res, int nres);
+void l_callback_fail(const char *fmt, ...);
+const char *l_callback_message(void);
+/* Raise the error for a core status: the callback's message for
+ * FL_ECALLBACK, else "fn: <fl_strerror> <where>". */
+int l_status_error(lua_State *L, const char *fn, int status, const char *where);
+
+/* Building the types (l_helpers.c).  l_new_class makes metatable mt once,
+ * with `methods`, __index, __tostring and __gc, and leaves the stack as it
+ * was.  l_push_method pushes the method of obj's class named by the value
+ * at key and returns 1, or pushes nothing and returns 0 (for __index
+ * functions that look in methods first).  l_add_functions sets fns in the
+ * subtable `name` of the table on top (e.g. flange.profile), made if
+ * missing. */
+void l_new_class(lua_State *L, const char *mt, const luaL_Reg *methods,
+                 lua_CFunction index, lua_CFunction tostring, lua_CFunction gc);
+int l_push_method(lua_State *L, int obj, int key);
+void l_add_functions(lua_State *L, const char *name, const luaL_Reg *fns);
+/* A positional number argument (flags L_REQUIRED, L_POSITIVE, L_NONNEG;
+ * def when absent and not required): "fn: argument 'name' must be ...". */
+double l_arg_number(lua_State *L, int idx, const char *fn, const char *name,
+                    int flags, double def);
+/* Keep the function at fidx in user value 1 of the userdata on top and
+ * register it for l_callback_call under key. */
+void l_callback_keep(lua_State *L, int fidx, const void *key);
+
 /* Submodule openers: each adds its fields to the table on top of the stack
  * (the flange table) and leaves the stack as it found it. */
 void l_profile_open(lua_State *L);   /* flange.profile.{conical,poly,lua} */
@@ -52,6 +86,9 @@ creep_t *l_creep_check(lua_State *L, int idx, const char *fn, const char *field)
 /* A wheelset or truck userdata, as a vehicle. */
 const vehicle_t *l_vehicle_check(lua_State *L, int idx, const char *fn, const char *field);
 track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field);
+/* The message of the last failed track force callback P(s) (after
+ * FL_ECALLBACK from track_force). */
+const char *l_track_message(void);
 result_t *l_result_check(lua_State *L, int idx, const char *fn);
 void l_result_push(lua_State *L, result_t *r);    /* takes ownership */
 
