@@ -37,8 +37,11 @@ static const char *push_outpath(lua_State *L, const char *p)
     } else {
         lua_pushstring(L, p);
     }
-    lua_replace(L, top + 1);
-    lua_settop(L, top + 1);
+    /* keep only the new string above what was there */
+    if (lua_gettop(L) > top + 1) {
+        lua_replace(L, top + 1);
+        lua_settop(L, top + 1);
+    }
     return lua_tostring(L, -1);
 }
 
@@ -139,9 +142,7 @@ static int l_result_index(lua_State *L)
     result_t *r = l_result_check(L, 1, "flange.Result");
     const char *k;
     long j;
-    luaL_getmetafield(L, 1, "methods");
-    lua_pushvalue(L, 2);
-    if (lua_rawget(L, -2) != LUA_TNIL)
+    if (l_push_method(L, 1, 2))
         return 1;
     if (lua_type(L, 2) != LUA_TSTRING)
         return luaL_error(L, "flange.Result: index with a column name, got %s "
@@ -607,6 +608,19 @@ static void push_detail(lua_State *L, const sim_t *c, int st)
     lua_pushliteral(L, "");
 }
 
+/* The failed callback's message.  Profiles and laws report through
+ * l_callback_message (cleared before the run); a track's P(s) keeps its
+ * own. */
+static const char *callback_message(const track_t *trk)
+{
+    static const char *const fallback = "a user callback failed";
+    const char *m = l_callback_message();
+    if (strcmp(m, fallback) == 0 && trk->force_mode == TRACK_FORCE_FN &&
+        l_track_message()[0])
+        return l_track_message();
+    return m;
+}
+
 static void fmt_num(char *buf, size_t n, double x)
 {
     snprintf(buf, n, "%.10g", x);
@@ -706,6 +720,7 @@ static int l_simulate(lua_State *L)
     }
 
     l_callback_enter(L);
+    l_callback_fail("%s", "");
     clock_gettime(CLOCK_MONOTONIC, &t0);
     st = integ_run(sim_rhs, c, c->dim, x, &o, sim_out, c, &rep);
     clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -731,10 +746,19 @@ static int l_simulate(lua_State *L)
                                   "stiff: try method = \"bsimp\" or \"msbdf\")",
                                   fl_strerror(st), rep.h);
         else if (st == FL_ECALLBACK)
-            why = lua_pushfstring(L, "%s", fl_strerror(st));
+            why = lua_pushfstring(L, "%s: %s", fl_strerror(st), callback_message(trk));
         else {
+            /* an explicit step that blows the state far beyond the guard in
+             * one step is instability, not physics: say what to do */
+            int unstable = !integ_method_adaptive(o.method) &&
+                (st == FL_ENONFINITE ||
+                 (st == FL_EYAW && c->fail_axle >= 1 &&
+                  fabs(c->fail_x[2 * c->fail_axle - 1]) > 2 * c->v.psi_max));
             push_detail(L, c, st);
-            why = lua_pushfstring(L, "%s%s", fl_strerror(st), lua_tostring(L, -1));
+            why = lua_pushfstring(L, "%s%s%s", fl_strerror(st), lua_tostring(L, -1),
+                                  unstable ? "; RK4 went unstable here (gross sliding "
+                                  "is stiff): use a shorter step or an implicit "
+                                  "method such as method = \"bsimp\"" : "");
         }
         return luaL_error(L, FN ": at s = %s: %s", sbuf, why);
     }
@@ -785,15 +809,11 @@ void l_simulate_open(lua_State *L)
         { NULL, NULL }
     };
     static const luaL_Reg meta[] = {
-        { "__index", l_result_index }, { "__len", l_result_len },
-        { "__tostring", l_result_tostring }, { "__gc", l_result_gc },
-        { "__close", l_result_gc }, { NULL, NULL }
+        { "__len", l_result_len }, { "__close", l_result_gc }, { NULL, NULL }
     };
-    if (luaL_newmetatable(L, L_RESULT_MT)) {
-        luaL_setfuncs(L, meta, 0);
-        luaL_newlib(L, methods);
-        lua_setfield(L, -2, "methods");
-    }
+    l_new_class(L, L_RESULT_MT, methods, l_result_index, l_result_tostring, l_result_gc);
+    luaL_getmetatable(L, L_RESULT_MT);
+    luaL_setfuncs(L, meta, 0);
     lua_pop(L, 1);
     lua_pushcfunction(L, l_simulate);
     lua_setfield(L, -2, "simulate");

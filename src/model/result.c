@@ -188,13 +188,14 @@ static int put_header(FILE *f, char *const *names, const size_t *idx,
     return putc('\n', f) == EOF ? -1 : 0;
 }
 
-/* %.17g reads back to the same double. */
+/* %.17g reads back to the same double.  NaN is written "nan" whatever
+ * its sign bit (printf may say "-nan", which fewer readers accept). */
 static int put_row(FILE *f, const double *v, size_t n, char sep)
 {
     for (size_t j = 0; j < n; j++) {
         if (j && putc(sep, f) == EOF)
             return -1;
-        if (fprintf(f, "%.17g", v[j]) < 0)
+        if (isnan(v[j]) ? fputs("nan", f) < 0 : fprintf(f, "%.17g", v[j]) < 0)
             return -1;
     }
     return putc('\n', f) == EOF ? -1 : 0;

@@ -170,7 +170,12 @@ T.test("write: CSV with a header and values that read back exactly", function()
     local k = 0
     for v in lines[i + 1]:gmatch("[^,]+") do
       k = k + 1
-      T.eq(tonumber(v), res[cols[k]][i], cols[k] .. " round trip")
+      local want = res[cols[k]][i]
+      if want ~= want then
+        T.eq(v, "nan", cols[k] .. " NaN")   -- adhesion use of a linear law
+      else
+        T.eq(tonumber(v), want, cols[k] .. " round trip")
+      end
     end
     T.eq(k, #cols, "fields per line")
   end

@@ -26,14 +26,14 @@ end
 -- Check 1.  With W = 1e-6 the gravitational stiffness 4 W alpha/l is nil
 -- and the linear equations are y'' = (alpha/(r l)) (y0 - y): from rest on
 -- the centreline y = y0 (1 - cos(2 pi s/lambda)), y0 = r l/(R alpha),
--- lambda = 2 pi sqrt(r l/alpha) = 596.05 in.  RK4 at a 1 in step has a
+-- lambda = 2 pi sqrt(r l/alpha) = 596.08 in.  RK4 at a 1 in step has a
 -- phase error of order (h/lambda)^4 and rows every inch sample the peaks
 -- within (2 pi/lambda)^2/8 = 1.4e-5 relative: tolerance 1e-4.
 T.test("check 1: free conical wheelset oscillates about y0 with wavelength 596 in", function()
   local R = mile
   local y0 = r * l / (R * alpha)
   local lambda = 2 * math.pi * math.sqrt(r * l / alpha)
-  T.near(lambda, 596.05, 0.01, "theory's wavelength")
+  T.near(lambda, 596.08, 0.01, "theory's wavelength")
   local res = flange.simulate(conical_wheelset(1e-6), flange.track{ radius = R, length = 4000 },
                               { step = 1, every = 1 })
   local ymax, ymin = res:max("y1"), res:min("y1")
@@ -105,28 +105,37 @@ end
 
 -- Check 4: a symmetric profile on a curve the other way gives -y, -psi.
 -- The computations mirror exactly (wheel 1 and 2 swap), so the runs agree
--- to round-off: 1e-12 in and rad.
+-- to round-off: 1e-12 in and rad.  The truck on R = 10000 in reaches the
+-- flange (y1 = 0.33 in) at adhesion use up to 0.93.
 T.test("check 4: mirror symmetry", function()
   local truck = flange.truck{ wheelset = flanged_wheelset(0.3), a = 50, kL = 2e4, kR = 3e7 }
-  local plus = flange.simulate(truck, flange.track{ radius = 3000, length = 3000 }, { every = 50 })
-  local minus = flange.simulate(truck, flange.track{ radius = -3000, length = 3000 }, { every = 50 })
+  local plus = flange.simulate(truck, flange.track{ radius = 10000, length = 3000 }, { every = 50 })
+  local minus = flange.simulate(truck, flange.track{ radius = -10000, length = 3000 }, { every = 50 })
   T.eq(#plus, #minus, "rows")
-  T.truthy(plus:max("y1") > 0.1, "the run reaches the flange region")
-  for _, c in ipairs{ "y1", "psi1", "y2", "psi2", "y3", "psi3", "vy1", "Fy21" } do
+  T.truthy(plus:max("y1") > 0.3, "the run reaches the flange")
+  for _, c in ipairs{ "y1", "psi1", "y2", "psi2", "y3", "psi3", "vy1", "vy2" } do
     local p, m = plus[c], minus[c]
     for i = 1, #p do T.near(m[i], -p[i], 1e-12, c .. " at s = " .. plus.s[i]) end
+  end
+  -- wheel by wheel the mirror swaps the wheels: wheel 1 of one run is
+  -- wheel 2 of the other; forces of 1e3 lbf agree to 1e-9 relative
+  for _, q in ipairs{ { "Fy21", "Fy22", -1 }, { "vx11", "vx12", -1 }, { "N11", "N12", 1 },
+                      { "Fx12", "Fx11", -1 }, { "adh21", "adh22", 1 } } do
+    local m, p, sign = minus[q[1]], plus[q[2]], q[3]
+    for i = 1, #m do T.near(m[i], sign * p[i], 1e-9 * (1 + math.abs(p[i])), q[1] .. " at s = " .. plus.s[i]) end
   end
 end)
 
 -- Check 5: with kL = kR = 0 the frame carries nothing and each axle of the
 -- truck moves as a free wheelset (on a constant curve both start alike, so
--- both follow the same path).  Same arithmetic: 1e-12.
+-- both follow the same path).  Same arithmetic: 1e-12.  On R = 30000 in
+-- the wheelset swings into the flange (y = 0.30 in, adhesion use 0.64).
 T.test("check 5: kL = kR = 0 truck axles follow the free wheelset", function()
   local ws = flanged_wheelset(0.3)
-  local trk = flange.track{ radius = 6000, length = 2000 }
+  local trk = flange.track{ radius = 30000, length = 3000 }
   local free = flange.simulate(ws, trk, { every = 20 })
   local truck = flange.simulate(flange.truck{ wheelset = ws, a = 50, kL = 0, kR = 0 }, trk, { every = 20 })
-  T.truthy(free:max("y1") > 0.05, "the wheelset moves")
+  T.truthy(free:max("y1") > 0.3, "the wheelset reaches the flange")
   for i = 1, #free do
     T.near(truck.y1[i], free.y1[i], 1e-12, "y1")
     T.near(truck.y2[i], free.y1[i], 1e-12, "y2")
