@@ -17,8 +17,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <lua.h>
+#include <lauxlib.h>
+#include <lualib.h>
+
 #include "model/status.h"
 #include "model/result.h"
+#include "lua/l_common.h"
+
+int luaopen_flange(lua_State *L);
 
 static char dir[64];
 static char path[256];
@@ -174,7 +181,7 @@ static void statistics(void **state)
 static void csv_round_trip(void **state)
 {
     const double v[] = { 0.1, 1.0 / 3, -0.0, 5e-324, 1.7976931348623157e308,
-                         123456789.12345679, -2.5e-17, M_PI, 1e22, 0 };
+                         123456789.12345679, -2.5e-17, M_PI, 1e22, 0, INFINITY };
     const size_t n = sizeof v / sizeof v[0];
     result_t *r = result_new(names3, 3);
     char err[256], *text, *line, *save;
@@ -255,6 +262,21 @@ static void quoted_header(void **state)
     assert_int_equal(result_write(r, in_dir("q.csv"), NULL, 0, err, sizeof err), FL_OK);
     text = slurp(in_dir("q.csv"));
     assert_string_equal(text, "s,\"a,b\",\"say \"\"hi\"\"\"\n1,2,3\n");
+    free(text);
+    result_free(r);
+    clear_dir();
+}
+
+/* NaN is "nan" whatever its sign bit; infinities read back. */
+static void non_finite_values(void **state)
+{
+    result_t *r = result_new(names3, 3);
+    char err[256], *text;
+    (void)state;
+    result_append(r, (double[]){ NAN, -NAN, -INFINITY });
+    assert_int_equal(result_write(r, in_dir("n.csv"), NULL, 0, err, sizeof err), FL_OK);
+    text = slurp(in_dir("n.csv"));
+    assert_string_equal(text, "s,y1,psi1\nnan,nan,-inf\n");
     free(text);
     result_free(r);
     clear_dir();
@@ -417,6 +439,47 @@ static void stream_abort_and_failure(void **state)
     result_free(r);
 }
 
+/* A result from another producer (a steady sweep: key column R, running
+ * down) handed to Lua with l_result_push: every method keys on the first
+ * column.  y1 = 1/R and adh11 = 2000/R are linear in 1/R, so the checks
+ * are exact at rows and linear interpolation in R is checked against its
+ * own formula. */
+static void lua_result_from_other_producer(void **state)
+{
+    const char *names[] = { "R", "y1", "psi1", "adh11" };
+    const double Rs[] = { 8000, 4000, 2000, 1000, 500 };
+    result_t *r = result_new(names, 4);
+    lua_State *L = luaL_newstate();
+    (void)state;
+    for (int i = 0; i < 5; i++)
+        result_append(r, (double[]){ Rs[i], 1 / Rs[i], -0.5 / Rs[i], 2000 / Rs[i] });
+    luaL_openlibs(L);
+    luaL_requiref(L, "flange", luaopen_flange, 1);
+    lua_pop(L, 1);
+    l_result_push(L, r);
+    lua_setglobal(L, "res");
+    const char *chunk =
+        "assert(#res == 5)\n"
+        "assert(res:columns()[1] == 'R')\n"
+        "assert(res.R[2] == 4000 and rawequal(res.y1, res.y1))\n"
+        "local v, R, i = res:max('adh11')\n"
+        "assert(v == 4 and R == 500 and i == 5, 'max')\n"
+        "v, R, i = res:min('psi1')\n"
+        "assert(v == -0.5/500 and R == 500 and i == 5, 'min')\n"
+        "assert(res:at(2000).y1 == 1/2000, 'at a row')\n"
+        "local t = (3000 - 4000) / (2000 - 4000)\n"
+        "assert(math.abs(res:at(3000).y1 - (1/4000 + t*(1/2000 - 1/4000))) < 1e-18, 'between')\n"
+        "assert(not pcall(res.at, res, 100), 'outside')\n"
+        "local text = tostring(res)\n"
+        "assert(text:find('R from 8000 to 500', 1, true), text)\n"
+        "assert(text:find('largest |y|', 1, true) and text:find('at R = 500', 1, true), text)\n"
+        "assert(text:find('adh11 >= 1 on 3 rows, R from 2000 to 500', 1, true), text)\n"
+        "assert(getmetatable(res).methods.write == res.write)\n";
+    if (luaL_dostring(L, chunk) != LUA_OK)
+        fail_msg("%s", lua_tostring(L, -1));
+    lua_close(L);   /* frees the result with the userdata */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -425,11 +488,13 @@ int main(void)
         cmocka_unit_test(csv_round_trip),
         cmocka_unit_test(tsv_and_named_columns),
         cmocka_unit_test(quoted_header),
+        cmocka_unit_test(non_finite_values),
         cmocka_unit_test(write_failures),
         cmocka_unit_test(read_only_dir),
         cmocka_unit_test(partial_write_leaves_nothing),
         cmocka_unit_test(streaming),
         cmocka_unit_test(stream_abort_and_failure),
+        cmocka_unit_test(lua_result_from_other_producer),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
