@@ -682,6 +682,10 @@ static int l_simulate(lua_State *L)
     o.hmin = l_get_number(L, 3, FN, "hmin", L_POSITIVE, 0);
     o.interrupt = &l_interrupted;
     wpath = l_get_string(L, 3, FN, "write", NULL);
+    if (wpath && !wpath[0]) {
+        lua_getfield(L, 3, "write");
+        return l_field_error(L, FN, "write", "a file name", -1);
+    }
 
     /* the run's state lives in a userdata: freed by the GC on any error */
     c = lua_newuserdatauv(L, sizeof *c, 0);         /* index 4 */

@@ -24,13 +24,21 @@ Columns of a run (per axle i = 1, 2 and wheel j = 1, 2, wheel 1 on the +y side):
     text = [[Integrates the vehicle (flange.wheelset or flange.truck) along the track from s = from to s = to and returns a result (see "results") with one row per output point. Options, all optional:
 
 method: "rk4" (default), "rkf45", "rkck", "rk8pd", "msbdf", "rk4imp" or "bsimp" (see the topic "simulate" for which to use).
+
 step: the rk4 step, or the first trial step of the others (default 1, in the track's length unit).
+
 every: the spacing of output rows (default: step); 0 gives a row after every step.
+
 from, to: the range of s (default 0 and track:length(); to must exceed from). Beyond the ends the track continues with its end curvature.
+
 init: the state at from, {y1 =, psi1 =, y2 =, psi2 =} (missing values 0; a free wheelset has y1 and psi1 only), or "steady" for the steady state on a constant curve of the curvature at from (needs flange.steady).
+
 rtol, atol: relative and absolute tolerances of the adaptive and implicit methods (defaults 1e-6 and 1e-9).
+
 hmin: the smallest step of those methods before the run stops (default 1e-10 times the length of the run).
+
 psi_max: the guard on |psi| of each axle (default 0.1 rad).
+
 write: a file name; rows go to that file as they are computed (CSV, TSV for .tsv; a temporary file renamed at the end, removed if the run fails) and are not kept in memory, so memory stays bounded however long the run. The result then holds the row count, the last row and the extremes of each column (#res, res:last(), res:max, res:min, tostring), and says where the rows went. A relative name is taken in flange.config.outdir when set (the -o option).
 
 Errors: a wrong argument names the field; a failure during the run raises "flange.simulate: at s = <s>: <cause>", with the axle and value concerned where known (for example "the yaw angle exceeded the small-angle limit (|psi1| = 0.1003 > psi_max = 0.1)"). Ctrl-C raises "flange.simulate: interrupted at s = <s>".
