@@ -150,6 +150,30 @@ T.test("init sets the state at from", function()
   T.eq(first.y2, 0, "y2"); T.eq(first.psi2, -0.002, "psi2")
 end)
 
+-- init = "steady" asks flange.steady for the state on a constant curve of
+-- the curvature at from; a stand-in shows what it is given and that its
+-- state is used (the conical wheelset's exact steady state, which stays).
+T.test("init = \"steady\" uses flange.steady", function()
+  local real = flange.steady
+  local seen
+  flange.steady = function(v, opts)
+    seen = opts
+    if opts.radius < 0 then return nil, "no steady state found" end
+    local y0 = r * l / (opts.radius * alpha)
+    return { y1 = y0, psi1 = 2 * 20000 * alpha * y0 / (1e6 * l), saturated = false }
+  end
+  local ok, err = pcall(function()
+    local res = flange.simulate(ws, trk, { init = "steady", from = 50, to = 150, every = 50 })
+    T.eq(seen.radius, 6000, "radius from the curvature at from")
+    T.near(res:last().y1, r * l / (6000 * alpha), 1e-9, "stays at the steady state")
+    T.raises(function()
+      flange.simulate(ws, flange.track{ radius = -6000 }, { init = "steady" })
+    end, "flange.simulate: init = \"steady\": no steady state found")
+  end)
+  flange.steady = real
+  assert(ok, err)
+end)
+
 T.test("the yaw guard: psi_max and its default 0.1", function()
   T.raises(function()
     flange.simulate(ws, trk, { init = { psi1 = 0.02 }, psi_max = 0.01 })
