@@ -5,6 +5,7 @@
  * its own work space before it returns, and the right-hand side reports
  * failures as status codes (user callbacks run under lua_pcall in their
  * own bindings), so no Lua error crosses GSL's frames. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -126,7 +127,7 @@ static int push_column(lua_State *L, int self, const result_t *r, long j)
         return 1;
     }
     lua_pop(L, 1);
-    lua_createtable(L, r->nrows > INT32_MAX ? INT32_MAX : (int)r->nrows, 0);
+    lua_createtable(L, r->nrows > INT_MAX ? INT_MAX : (int)r->nrows, 0);
     for (size_t i = 0; i < r->nrows; i++) {
         lua_pushnumber(L, r->cols[j][i]);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
@@ -820,12 +821,12 @@ void l_simulate_open(lua_State *L)
     static const luaL_Reg meta[] = {
         { "__len", l_result_len }, { "__close", l_result_gc }, { NULL, NULL }
     };
+    static const luaL_Reg fns[] = {
+        { "simulate", l_simulate }, { "_interrupt", l_interrupt }, { NULL, NULL }
+    };
     l_new_class(L, L_RESULT_MT, methods, l_result_index, l_result_tostring, l_result_gc);
     luaL_getmetatable(L, L_RESULT_MT);
     luaL_setfuncs(L, meta, 0);
     lua_pop(L, 1);
-    lua_pushcfunction(L, l_simulate);
-    lua_setfield(L, -2, "simulate");
-    lua_pushcfunction(L, l_interrupt);
-    lua_setfield(L, -2, "_interrupt");
+    luaL_setfuncs(L, fns, 0);
 }

@@ -341,8 +341,11 @@ static int run_gsl(integ_rhs rhs, void *ctx, size_t dim, double *x,
                 st = fail(rep, c.status, c.s_failed);
                 goto done;
             }
-            gsl_odeiv2_evolve_reset(d->e);
-            gsl_odeiv2_step_reset(d->s);
+            if (gsl_odeiv2_evolve_reset(d->e) != GSL_SUCCESS ||
+                gsl_odeiv2_step_reset(d->s) != GSL_SUCCESS) {
+                st = fail(rep, FL_ESTEP, s);
+                goto done;
+            }
             continue;
         }
         if (gst != GSL_SUCCESS) {
