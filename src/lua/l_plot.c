@@ -1,5 +1,591 @@
-/* Placeholder: replaced by the module's own implementation. */
+/* flange.plot and Result:plot: the options become a plot_spec_t (plot.h),
+ * the script text goes to a file (script =) and to gnuplot (spawn_pipe.h);
+ * picture files appear whole or not at all (outfile.h). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "lua/l_common.h"
+#include "model/status.h"
+#include "outfile.h"
+#include "plot.h"
+#include "spawn_pipe.h"
 
-void l_plot_open(lua_State *L) { (void)L; }
+#define PLOT_FIELDS "title", "xlabel", "ylabel", "xrange", "yrange", "logx", \
+    "logy", "grid", "size", "key", "output", "terminal", "script"
 
+static const char *const plot_fields[] = { PLOT_FIELDS, NULL };
+static const char *const result_fields[] = { PLOT_FIELDS, "x", "with", NULL };
+static const char *const series_fields[] = { "x", "y", "title", "with", NULL };
+
+static const char *const term_list = "dumb, png, svg, pdf or none";
+
+/* An array of numbers into C memory owned by a userdata left on the stack;
+ * the value is at idx.  Non-finite values are kept (they plot as gaps). */
+static double *get_numbers(lua_State *L, int idx, const char *fn,
+                           const char *field, int series, size_t *n)
+{
+    double *v;
+    idx = lua_absindex(L, idx);
+    if (lua_type(L, idx) != LUA_TTABLE)
+        luaL_error(L, "%s: field '%s' of series %d must be an array of "
+                   "numbers, got %s", fn, field, series, l_typename(L, idx));
+    *n = (size_t)lua_rawlen(L, idx);
+    v = lua_newuserdatauv(L, (*n ? *n : 1) * sizeof *v, 0);
+    for (size_t i = 0; i < *n; i++) {
+        if (lua_rawgeti(L, idx, (lua_Integer)i + 1) != LUA_TNUMBER)
+            luaL_error(L, "%s: field '%s' of series %d must be an array of "
+                       "numbers, got %s at index %d", fn, field, series,
+                       l_typename(L, -1), (int)i + 1);
+        v[i] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+    return v;
+}
+
+/* Series k (1-based) from the table at idx. */
+static void get_series(lua_State *L, int idx, const char *fn, int k,
+                       plot_series_t *s)
+{
+    size_t nx = 0;
+    idx = lua_absindex(L, idx);
+    if (lua_type(L, idx) != LUA_TTABLE)
+        luaL_error(L, "%s: series %d must be a table {x =, y =, title =, "
+                   "with =}, got %s", fn, k, l_typename(L, idx));
+    l_check_fields(L, idx, fn, series_fields, 0);
+    lua_getfield(L, idx, "y");
+    s->y = get_numbers(L, -1, fn, "y", k, &s->n);
+    s->x = NULL;
+    if (lua_getfield(L, idx, "x") != LUA_TNIL) {
+        s->x = get_numbers(L, -1, fn, "x", k, &nx);
+        if (nx != s->n)
+            luaL_error(L, "%s: series %d has %d x values but %d y values",
+                       fn, k, (int)nx, (int)s->n);
+    }
+    if (s->n == 0)
+        luaL_error(L, "%s: series %d has no points", fn, k);
+    if (lua_getfield(L, idx, "title") != LUA_TNIL && !lua_isstring(L, -1))
+        luaL_error(L, "%s: field 'title' of series %d must be a string, got %s",
+                   fn, k, l_typename(L, -1));
+    s->title = lua_tostring(L, -1);   /* kept on the stack */
+    if (lua_getfield(L, idx, "with") != LUA_TNIL &&
+        (lua_type(L, -1) != LUA_TSTRING || plot_check_with(lua_tostring(L, -1))))
+        luaL_error(L, "%s: field 'with' of series %d must be a plot style "
+                   "(lines, points, linespoints, impulses, dots, steps, "
+                   "boxes... with options), got %s", fn, k,
+                   lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) :
+                   l_typename(L, -1));
+    s->with = lua_tostring(L, -1);
+}
+
+/* {a, b} with numbers or "*" (automatic) into r. */
+static void get_range(lua_State *L, int t, const char *fn, const char *field,
+                      int logscale, double r[2])
+{
+    int ty = lua_getfield(L, t, field), ok = ty == LUA_TTABLE && lua_rawlen(L, -1) == 2;
+    if (ty == LUA_TNIL) { lua_pop(L, 1); return; }
+    for (int i = 0; ok && i < 2; i++) {
+        int e = lua_rawgeti(L, -1, i + 1);
+        if (e == LUA_TNUMBER && isfinite(lua_tonumber(L, -1)) &&
+            (!logscale || lua_tonumber(L, -1) > 0))
+            r[i] = lua_tonumber(L, -1);
+        else if (e == LUA_TSTRING && strcmp(lua_tostring(L, -1), "*") == 0)
+            r[i] = NAN;
+        else
+            ok = 0;
+        lua_pop(L, 1);
+    }
+    if (ok && r[0] == r[1]) ok = 0;
+    if (!ok)
+        l_field_error(L, fn, field, logscale ?
+                      "{low, high} with two different positive numbers or \"*\" (log axis)" :
+                      "{low, high} with two different numbers or \"*\"", -1);
+    lua_pop(L, 1);
+}
+
+static void get_size(lua_State *L, int t, const char *fn, plot_spec_t *spec)
+{
+    int ty = lua_getfield(L, t, "size"), ok = ty == LUA_TTABLE && lua_rawlen(L, -1) == 2;
+    double v[2] = { 0, 0 };
+    if (ty == LUA_TNIL) { lua_pop(L, 1); return; }
+    for (int i = 0; ok && i < 2; i++) {
+        if (lua_rawgeti(L, -1, i + 1) == LUA_TNUMBER) v[i] = lua_tonumber(L, -1);
+        if (!(v[i] > 0 && v[i] < 1e5)) ok = 0;
+        /* pixels and characters are whole; inches (pdf) need not be */
+        if (spec->term != PLOT_PDF && v[i] != floor(v[i])) ok = 0;
+        lua_pop(L, 1);
+    }
+    if (!ok)
+        l_field_error(L, fn, "size", spec->term == PLOT_PDF ?
+                      "{width, height} in inches, positive numbers" :
+                      spec->term == PLOT_DUMB ?
+                      "{width, height} in characters, positive integers" :
+                      "{width, height} in pixels, positive integers", -1);
+    lua_pop(L, 1);
+    spec->width = v[0];
+    spec->height = v[1];
+}
+
+static void get_key(lua_State *L, int t, const char *fn, plot_spec_t *spec)
+{
+    int ty = lua_getfield(L, t, "key");
+    if (ty == LUA_TBOOLEAN)
+        spec->nokey = !lua_toboolean(L, -1);
+    else if (ty == LUA_TSTRING && plot_check_key(lua_tostring(L, -1)) == 0)
+        spec->key = lua_tostring(L, -1);   /* stays in the table */
+    else if (ty == LUA_TSTRING)
+        luaL_error(L, "%s: field 'key' must be false or placement words such "
+                   "as 'top left' or 'bottom right box', got '%s'", fn,
+                   lua_tostring(L, -1));
+    else if (ty != LUA_TNIL)
+        l_field_error(L, fn, "key", "false or placement words such as "
+                      "'top left'", -1);
+    lua_pop(L, 1);
+}
+
+/* A string setting of flange.config (pushed, or nil). */
+static const char *config_string(lua_State *L, const char *key)
+{
+    const char *s = NULL;
+    if (lua_getfield(L, lua_upvalueindex(1), "config") == LUA_TTABLE) {
+        int ty = lua_getfield(L, -1, key);
+        if (ty == LUA_TSTRING)
+            s = lua_tostring(L, -1);
+        else if (ty != LUA_TNIL)
+            luaL_error(L, "flange.config.%s must be a string, got %s", key,
+                       l_typename(L, -1));
+        lua_remove(L, -2);
+    }
+    return s;   /* on the stack */
+}
+
+/* path under flange.config.outdir when relative (pushed); the directory is
+ * made when missing. */
+static const char *place(lua_State *L, const char *fn, const char *path)
+{
+    const char *dir = config_string(L, "outdir");
+    if (!dir || !*dir || path[0] == '/') {
+        lua_pushstring(L, path);
+        return lua_tostring(L, -1);
+    }
+    if (outfile_mkdirs(dir) != FL_OK)
+        luaL_error(L, "%s: cannot make the output directory '%s': %s", fn,
+                   dir, strerror(errno));
+    return lua_pushfstring(L, "%s%s%s", dir,
+                           dir[strlen(dir) - 1] == '/' ? "" : "/", path);
+}
+
+/* A file name not yet taken: plot-1.png, plot-2.png, ... (pushed). */
+static const char *fresh_name(lua_State *L, const char *fn, plot_term_t term)
+{
+    struct stat st;
+    for (int k = 1; k < 100000; k++) {
+        const char *p;
+        lua_pushfstring(L, "plot-%d.%s", k, plot_term_ext(term));
+        p = place(L, fn, lua_tostring(L, -1));
+        lua_remove(L, -2);
+        if (stat(p, &st) < 0 && errno == ENOENT) return p;
+        lua_pop(L, 1);
+    }
+    return luaL_error(L, "%s: no free plot-N file name", fn), NULL;
+}
+
+struct target {
+    plot_term_t term;     /* for the script and the run */
+    int draw;             /* run gnuplot now (not "none") */
+    const char *output;   /* file, or NULL for the terminal */
+    const char *script;   /* script file, or NULL */
+};
+
+/* Which terminal and files: output's extension, else terminal =, else -t
+ * (flange.config.terminal), else FLANGE_TERMINAL, else dumb. */
+static void choose_target(lua_State *L, int t, const char *fn, struct target *g)
+{
+    const char *tname = l_get_string(L, t, fn, "terminal", NULL);
+    const char *out = l_get_string(L, t, fn, "output", NULL);
+    const char *script = l_get_string(L, t, fn, "script", NULL);
+    int asked = -1;
+    if (tname && (asked = plot_term_from_name(tname)) < 0)
+        luaL_error(L, "%s: field 'terminal' must be %s, got '%s'", fn,
+                   term_list, tname);
+    g->draw = asked != PLOT_NONE;
+    g->output = NULL;
+    g->script = script && *script ? place(L, fn, script) : NULL;
+    if (script && !*script)
+        luaL_error(L, "%s: field 'script' must be a file name, got ''", fn);
+    if (out) {
+        int ext = plot_term_from_path(out);
+        if (!*out)
+            luaL_error(L, "%s: field 'output' must be a file name, got ''", fn);
+        if (ext < 0 && asked <= PLOT_NONE)
+            luaL_error(L, "%s: field 'output' must end in .png, .svg, .pdf or "
+                       ".txt (or give terminal =), got '%s'", fn, out);
+        if (ext >= 0 && asked > PLOT_NONE && ext != asked)
+            luaL_error(L, "%s: output '%s' does not end in .%s (terminal = '%s')",
+                       fn, out, plot_term_ext(asked), tname);
+        g->term = ext >= 0 ? ext : asked;
+        g->output = place(L, fn, out);
+        return;
+    }
+    if (asked < 0) {
+        const char *from = "-t (flange.config.terminal)";
+        tname = config_string(L, "terminal");
+        if (!tname) {
+            tname = getenv("FLANGE_TERMINAL");
+            from = "FLANGE_TERMINAL";
+        }
+        if (tname && *tname && (asked = plot_term_from_name(tname)) < 0)
+            luaL_error(L, "%s: the default terminal from %s must be %s, got '%s'",
+                       fn, from, term_list, tname);
+        if (asked < 0) asked = PLOT_DUMB;
+        g->draw = asked != PLOT_NONE;
+    }
+    g->term = asked;
+    if (asked == PLOT_PNG || asked == PLOT_SVG || asked == PLOT_PDF)
+        g->output = fresh_name(L, fn, asked);
+}
+
+static void window_size(double *w, double *h)
+{
+    struct winsize ws;
+    int c = 0, r = 0;
+    if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0) {
+        c = ws.ws_col;
+        r = ws.ws_row;
+    }
+    plot_dumb_size(getenv("COLUMNS"), getenv("LINES"), c, r, w, h);
+}
+
+/* gnuplot's warnings after a plot that worked, line by line to stderr. */
+static void pass_warnings(const char *fn, const spawn_result_t *r)
+{
+    const char *p = r->err;
+    while (*p) {
+        size_t n = strcspn(p, "\n");
+        size_t lead = strspn(p, " \t");
+        if (lead < n) fprintf(stderr, "%s: gnuplot: %.*s\n", fn,
+                              (int)(n - lead), p + lead);
+        p += n;
+        if (*p) p++;
+    }
+    fflush(stderr);
+}
+
+/* Spawn gnuplot on the script; the picture goes to a temporary file that
+ * is renamed only when gnuplot succeeded.  msg gets a message on failure. */
+static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
+                char *tmp, char *msg, size_t msglen)
+{
+    const char *prog = getenv("GNUPLOT");
+    const char *argv[2];
+    spawn_result_t r;
+    plot_text_t text;
+    struct stat st;
+    int status;
+
+    if (!prog || !*prog) prog = "gnuplot";
+    argv[0] = prog;
+    argv[1] = NULL;
+    if (g->output && outfile_temp(g->output, tmp) != FL_OK) {
+        snprintf(msg, msglen, "cannot write '%s': %s", g->output, strerror(errno));
+        return FL_EIO;
+    }
+    plot_text_init(&text);
+    plot_script(&text, spec, g->output ? tmp : NULL);
+    if (text.failed) {
+        plot_text_free(&text);
+        if (g->output) unlink(tmp);
+        snprintf(msg, msglen, "out of memory");
+        return FL_ENOMEM;
+    }
+    fflush(stdout);   /* a text plot comes after what was printed before */
+    status = spawn_filter(argv, text.s, text.len, &l_interrupted, &r);
+    plot_text_free(&text);
+    if (status == FL_OK && g->output &&
+        (stat(tmp, &st) < 0 || st.st_size == 0)) {
+        snprintf(msg, msglen, "gnuplot '%s' wrote nothing to '%s'", prog, g->output);
+        status = FL_EIO;
+    } else if (status == FL_OK && g->output && outfile_commit(tmp, g->output) != FL_OK) {
+        snprintf(msg, msglen, "cannot write '%s': %s", g->output, strerror(errno));
+        status = FL_EIO;
+    } else if (status == FL_EINTR) {
+        snprintf(msg, msglen, "interrupted, no plot drawn%s%s%s",
+                 g->script ? "; the plot script is kept in '" : "",
+                 g->script ? g->script : "", g->script ? "'" : "");
+    } else if (status != FL_OK) {
+        plot_failure(msg, msglen, prog, &r, g->script);
+    }
+    if (status != FL_OK) {
+        if (g->output) unlink(tmp);
+    } else if (r.errlen) {
+        pass_warnings(fn, &r);
+    }
+    return status;
+}
+
+/* The plot described by the options table at t: returns the output path,
+ * or true for a plot in the terminal (and the script path, if any). */
+static int run_plot(lua_State *L, int t, const char *fn)
+{
+    plot_spec_t spec;
+    plot_series_t *series;
+    struct target g;
+    char msg[2048];
+    char *tmp = NULL;
+    lua_Integer n;
+
+    t = lua_absindex(L, t);
+    l_check_table(L, t, fn, "series and plot fields");
+    l_check_fields(L, t, fn, plot_fields, 1);
+    n = (lua_Integer)lua_rawlen(L, t);
+    if (n == 0)
+        luaL_error(L, "%s: nothing to plot: give series {x =, y =} as the "
+                   "table's array items", fn);
+    luaL_checkstack(L, (int)(8 * n + 20), fn);
+    choose_target(L, t, fn, &g);
+
+    plot_spec_init(&spec);
+    spec.term = g.term;
+    if (g.term == PLOT_DUMB && !g.output)
+        window_size(&spec.width, &spec.height);
+    get_size(L, t, fn, &spec);
+    spec.title = l_get_string(L, t, fn, "title", NULL);
+    spec.xlabel = l_get_string(L, t, fn, "xlabel", NULL);
+    spec.ylabel = l_get_string(L, t, fn, "ylabel", NULL);
+    spec.logx = l_get_boolean(L, t, fn, "logx", 0);
+    spec.logy = l_get_boolean(L, t, fn, "logy", 0);
+    spec.grid = l_get_boolean(L, t, fn, "grid", 0);
+    get_range(L, t, fn, "xrange", spec.logx, spec.xrange);
+    get_range(L, t, fn, "yrange", spec.logy, spec.yrange);
+    get_key(L, t, fn, &spec);
+    series = lua_newuserdatauv(L, (size_t)n * sizeof *series, 0);
+    for (lua_Integer k = 1; k <= n; k++) {
+        lua_rawgeti(L, t, k);
+        get_series(L, -1, fn, (int)k, &series[k - 1]);
+    }
+    spec.series = series;
+    spec.nseries = (size_t)n;
+
+    if (g.script) {
+        /* first, so the data survive whatever gnuplot does */
+        plot_text_t text;
+        int st;
+        plot_text_init(&text);
+        plot_script(&text, &spec, g.output);
+        st = text.failed ? FL_ENOMEM : outfile_write(g.script, text.s, text.len);
+        plot_text_free(&text);
+        if (st != FL_OK)
+            luaL_error(L, "%s: cannot write the script '%s': %s", fn, g.script,
+                       st == FL_ENOMEM ? "out of memory" : strerror(errno));
+    }
+    if (g.draw) {
+        if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + 8, 0);
+        if (draw(&spec, &g, fn, tmp, msg, sizeof msg) != FL_OK)
+            luaL_error(L, "%s: %s", fn, msg);
+    }
+    if (g.output && g.draw)
+        lua_pushstring(L, g.output);
+    else
+        lua_pushboolean(L, 1);
+    if (g.script) {
+        lua_pushstring(L, g.script);
+        return 2;
+    }
+    return 1;
+}
+
+static int l_plot_plot(lua_State *L)
+{
+    return run_plot(L, 1, "flange.plot");
+}
+
+/* ---- Result:plot ---- */
+
+/* The unit of a result column where it does not depend on the user's
+ * units: angles in radians, ratios and creepages dimensionless. */
+static const char *column_unit(const char *name)
+{
+    static const char *const dimless[] = { "LV", "adh", "nadal", "vx", "vy", NULL };
+    size_t n = strcspn(name, "0123456789");
+    if (n == 3 && strncmp(name, "psi", 3) == 0) return "rad";
+    for (const char *const *d = dimless; *d; d++)
+        if (strlen(*d) == n && strncmp(name, *d, n) == 0) return "-";
+    return NULL;
+}
+
+/* "y1, y2" or "psi1, psi2 (rad)": the names, with their unit if shared. */
+static void push_label(lua_State *L, int names, int count)
+{
+    luaL_Buffer b;
+    const char *unit = NULL;
+    int same = 1;
+    luaL_buffinit(L, &b);
+    for (int i = 1; i <= count; i++) {
+        const char *u;
+        lua_rawgeti(L, names, i);
+        u = column_unit(lua_tostring(L, -1));
+        if (i == 1) unit = u;
+        else if (!u || !unit || strcmp(u, unit) != 0) same = 0;
+        if (i > 1) luaL_addstring(&b, ", ");
+        luaL_addvalue(&b);
+    }
+    if (same && unit) {
+        luaL_addstring(&b, " (");
+        luaL_addstring(&b, unit);
+        luaL_addstring(&b, ")");
+    }
+    luaL_pushresult(&b);
+}
+
+/* Push res[name]; raise, listing the columns, when it is not a column. */
+static void push_column(lua_State *L, const char *fn, const char *name)
+{
+    if (lua_getfield(L, 1, name) == LUA_TTABLE) return;
+    lua_pop(L, 1);
+    if (lua_getfield(L, 1, "columns") == LUA_TFUNCTION) {
+        lua_pushvalue(L, 1);
+        lua_call(L, 1, 1);
+        if (lua_istable(L, -1)) {
+            luaL_Buffer b;
+            int t = lua_gettop(L);
+            luaL_buffinit(L, &b);
+            for (lua_Integer i = 1; i <= (lua_Integer)lua_rawlen(L, t); i++) {
+                if (i > 1) luaL_addstring(&b, " ");
+                lua_rawgeti(L, t, i);
+                luaL_addvalue(&b);
+            }
+            luaL_pushresult(&b);
+            luaL_error(L, "%s: no column '%s' (columns: %s)", fn, name,
+                       lua_tostring(L, -1));
+        }
+    }
+    luaL_error(L, "%s: no column '%s'", fn, name);
+}
+
+/* The first column (s of a simulation, R of a sweep): the default x. */
+static const char *first_column(lua_State *L, const char *fn)
+{
+    if (lua_getfield(L, 1, "columns") == LUA_TFUNCTION) {
+        lua_pushvalue(L, 1);
+        lua_call(L, 1, 1);
+        if (lua_istable(L, -1) && lua_rawgeti(L, -1, 1) == LUA_TSTRING)
+            return lua_tostring(L, -1);   /* kept on the stack */
+    }
+    return luaL_error(L, "%s: the result has no columns", fn), NULL;
+}
+
+/* res:plot{"y1", "y2", x = "s", with =, <flange.plot fields>} */
+static int l_plot_result(lua_State *L)
+{
+    const char *fn = "Result:plot";
+    const char *xname, *with;
+    int opts, names, plot, ncol;
+
+    if (lua_type(L, 1) != LUA_TUSERDATA && lua_type(L, 1) != LUA_TTABLE)
+        luaL_error(L, "%s: call it as res:plot{...}, got %s for res", fn,
+                   l_typename(L, 1));
+    if (lua_type(L, 2) == LUA_TSTRING) {
+        /* res:plot("y1") is short for res:plot{"y1"} */
+        lua_createtable(L, 1, 0);
+        lua_pushvalue(L, 2);
+        lua_rawseti(L, -2, 1);
+        lua_replace(L, 2);
+    }
+    l_check_table(L, 2, fn, "column names and plot fields");
+    l_check_fields(L, 2, fn, result_fields, 1);
+    opts = 2;
+    ncol = (int)lua_rawlen(L, opts);
+    if (ncol == 0)
+        luaL_error(L, "%s: name the columns to plot, e.g. res:plot{\"y1\", \"y2\"}", fn);
+    luaL_checkstack(L, ncol + 20, fn);
+    xname = l_get_string(L, opts, fn, "x", NULL);
+    if (!xname) xname = first_column(L, fn);
+    with = l_get_string(L, opts, fn, "with", NULL);
+    if (with && plot_check_with(with))
+        luaL_error(L, "%s: field 'with' must be a plot style (lines, points, "
+                   "linespoints, ...), got %s", fn, with);
+
+    /* the column names, checked */
+    lua_createtable(L, ncol, 0);
+    names = lua_gettop(L);
+    for (int i = 1; i <= ncol; i++) {
+        if (lua_rawgeti(L, opts, i) != LUA_TSTRING)
+            luaL_error(L, "%s: item %d must be a column name, got %s", fn, i,
+                       l_typename(L, -1));
+        lua_rawseti(L, names, i);
+    }
+
+    /* the flange.plot options: the named fields, then one series a column */
+    lua_newtable(L);
+    plot = lua_gettop(L);
+    lua_pushnil(L);
+    while (lua_next(L, opts)) {
+        if (lua_type(L, -2) == LUA_TSTRING &&
+            strcmp(lua_tostring(L, -2), "x") != 0 &&
+            strcmp(lua_tostring(L, -2), "with") != 0) {
+            lua_pushvalue(L, -2);
+            lua_insert(L, -2);
+            lua_rawset(L, plot);
+        } else {
+            lua_pop(L, 1);
+        }
+    }
+    push_column(L, fn, xname);
+    for (int i = 1; i <= ncol; i++) {
+        lua_createtable(L, 0, 4);
+        lua_pushvalue(L, -2);
+        lua_setfield(L, -2, "x");
+        lua_rawgeti(L, names, i);
+        push_column(L, fn, lua_tostring(L, -1));
+        lua_setfield(L, -3, "y");
+        lua_setfield(L, -2, "title");
+        if (with) {
+            lua_pushstring(L, with);
+            lua_setfield(L, -2, "with");
+        }
+        lua_rawseti(L, plot, i);
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, plot, "xlabel") == LUA_TNIL) {
+        lua_createtable(L, 1, 0);
+        lua_pushstring(L, xname);
+        lua_rawseti(L, -2, 1);
+        push_label(L, lua_gettop(L), 1);
+        lua_setfield(L, plot, "xlabel");
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    if (lua_getfield(L, plot, "ylabel") == LUA_TNIL) {
+        push_label(L, names, ncol);
+        lua_setfield(L, plot, "ylabel");
+    }
+    lua_pop(L, 1);
+    return run_plot(L, plot, fn);
+}
+
+void l_plot_open(lua_State *L)
+{
+    lua_pushvalue(L, -1);
+    lua_pushcclosure(L, l_plot_plot, 1);
+    lua_setfield(L, -2, "plot");
+
+    /* Result:plot joins the Result type's methods (made by l_simulate_open,
+     * which runs first; made here if it did not, so the method is there
+     * whenever results are) */
+    luaL_newmetatable(L, L_RESULT_MT);
+    if (lua_getfield(L, -1, "methods") != LUA_TTABLE) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+        lua_pushvalue(L, -1);
+        lua_setfield(L, -3, "methods");
+    }
+    lua_pushvalue(L, -3);
+    lua_pushcclosure(L, l_plot_result, 1);
+    lua_setfield(L, -2, "plot");
+    lua_pop(L, 2);
+}

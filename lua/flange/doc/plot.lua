@@ -1,0 +1,99 @@
+-- help() and man-page entries for plotting (flange.plot, Result:plot).
+return {
+  { kind = "topic", name = "plots", summary = "plots through gnuplot",
+    text = [[
+flange draws plots with an external gnuplot program. The data go to
+gnuplot through a pipe, written into the commands as data blocks with
+full precision; no shell is involved, so file names with spaces or
+quotes are safe. A value that is not finite (nan, inf) is a gap in the
+curve.
+
+Where the plot goes: with no output, a text plot in the terminal
+(gnuplot's dumb terminal, sized to the window from COLUMNS and LINES or
+the terminal's size, 79x24 when neither is known); with output =
+"f.png", "f.svg" or "f.pdf" a picture file of that type, and "f.txt" a
+text plot in a file. The default for plots without output comes from
+terminal =, else the -t option (flange.config.terminal), else the
+FLANGE_TERMINAL environment variable, else dumb: one of dumb, png, svg,
+pdf or none. A png, svg or pdf default writes plot-1.png, plot-2.png
+and so on, whichever name is free. none draws nothing, but still writes
+script =. Relative file names are taken under the -o directory
+(flange.config.outdir), which is made when missing.
+
+A picture file appears only when gnuplot succeeded: gnuplot writes to
+a temporary name that is renamed at the end, so a failed plot never
+leaves half a file, nor overwrites an older one.
+
+script = "f.gp" first writes a self-contained gnuplot script, data
+included, so "gnuplot -p f.gp" draws the plot again later, on another
+machine or after gnuplot is installed; it is written before gnuplot runs
+and kept whatever gnuplot does.
+
+The program run is the GNUPLOT environment variable, else gnuplot from
+PATH (a program name or path, without arguments). When it cannot be
+run or reports an error, the error says so, quotes gnuplot's own
+message and names the Debian package to install, gnuplot-nox. Warnings
+of a plot that worked are passed on to standard error. Ctrl-C stops a
+plot and returns to the prompt.]] },
+
+  { name = "flange.plot", topic = "plots",
+    usage = "flange.plot{series..., title =, xlabel =, ylabel =, output =, ...}",
+    summary = "plot series of numbers with gnuplot",
+    text = [[
+Draws one plot with any number of curves. The array items are the
+series, each a table:
+
+  x      array of numbers, the abscissae; default 1, 2, ..., #y
+  y      array of numbers (required), as long as x; nan and inf are gaps
+  title  string, the curve's entry in the key; default none
+  with   the gnuplot style: "lines" (default), "points", "linespoints",
+         "impulses", "dots", "steps", "fsteps", "histeps", "boxes",
+         optionally followed by gnuplot style options ("lines lw 2")
+
+The named fields, all optional:
+
+  title, xlabel, ylabel  strings (shown as written)
+  xrange, yrange  {low, high}; "*" for an end gnuplot chooses
+  logx, logy      true for a logarithmic axis (ranges then positive)
+  grid            true draws grid lines
+  key             placement words ("top left", "bottom right box")
+                  or false for no key
+  size            {width, height}: pixels for png and svg, inches for
+                  pdf, characters for a text plot
+  output          file name; .png, .svg, .pdf or .txt choose the kind
+  terminal        "dumb", "png", "svg", "pdf" or "none" (see plots)
+  script          file name for a self-contained gnuplot script
+
+Returns the path of the file written, or true for a plot in the
+terminal (and for none), and the script's path as a second value when
+script = was given. Raises an error naming the field for a bad argument,
+and an error saying what went wrong when gnuplot is missing or fails.
+
+Example:
+  local xs, ys = {}, {}
+  for i = 1, 50 do xs[i] = i / 10; ys[i] = math.sin(xs[i]) end
+  flange.plot{ {x = xs, y = ys, title = "sin"}, xlabel = "x", grid = true }
+  flange.plot{ {x = xs, y = ys}, output = "sine.png", size = {800, 600} }]] },
+
+  { name = "Result:plot", class = "flange.Result", topic = "plots",
+    usage = "res:plot{\"y1\", \"y2\", x = \"s\", ...}",
+    summary = "plot columns of a result",
+    text = [[
+Plots the named columns of a result against the column x (default the
+first column: s for a simulation, R for a sweep), one curve each, titled
+with the column's name. with = sets the style of every curve; all other
+fields are those of flange.plot (title, output, script, ...).
+
+The axis labels default to the column names, with the unit where it does
+not depend on the units you chose: psi columns in rad, the ratios and
+creepages (LV, adh, nadal, vx, vy) as -. Lengths and forces carry your
+units, so their labels are only the names; give xlabel = "s (in)" to
+say more. res:plot("y1") is short for res:plot{"y1"}.
+
+Returns what flange.plot returns. An unknown column is an error that
+lists the result's columns.
+
+Example:
+  res:plot{"y1", "y2", x = "s", title = "lateral displacement"}
+  res:plot{"LV11", "LV12", output = "lv.svg", yrange = {0, 1.2}}]] },
+}
