@@ -18,6 +18,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <lua.h>
+#include <lauxlib.h>
+#include <lualib.h>
+
+#include "lua/l_common.h"
 #include "model/status.h"
 #include "outfile.h"
 #include "plot.h"
@@ -413,6 +418,48 @@ static void test_outfile(void **state)
     assert_int_equal(outfile_mkdirs(path), FL_EIO);
 }
 
+static void on_alarm_interrupt(int sig) { (void)sig; l_interrupted = 1; }
+
+int luaopen_flange(lua_State *L);
+
+/* Ctrl-C during flange.plot (as the shell's handler sets l_interrupted):
+ * an error saying so, the child reaped, no picture or temporary left. */
+static void test_binding_interrupt(void **state)
+{
+    char prog[160], chunk[512], outdir[160];
+    FILE *f;
+    lua_State *L = luaL_newstate();
+    int st;
+    (void)state;
+    snprintf(prog, sizeof prog, "%s/slow-gnuplot", tmpdir);
+    f = fopen(prog, "w");
+    assert_non_null(f);
+    fputs("#!/bin/sh\nexec sleep 30\n", f);
+    fclose(f);
+    chmod(prog, 0755);
+    snprintf(outdir, sizeof outdir, "%s/out", tmpdir);
+    assert_int_equal(outfile_mkdirs(outdir), FL_OK);
+    setenv("GNUPLOT", prog, 1);
+    luaL_openlibs(L);
+    luaL_requiref(L, "flange", luaopen_flange, 1);
+    lua_pop(L, 1);
+    snprintf(chunk, sizeof chunk,
+             "flange.config.outdir = '%s'\n"
+             "return flange.plot{{y = {1, 2, 3}}, output = 'x.png'}", outdir);
+    assert_int_equal(luaL_loadstring(L, chunk), LUA_OK);
+    l_interrupted = 0;
+    signal(SIGALRM, on_alarm_interrupt);
+    alarm(1);
+    assert_int_not_equal(lua_pcall(L, 0, 1, 0), LUA_OK);
+    assert_non_null(strstr(lua_tostring(L, -1), "flange.plot: interrupted"));
+    assert_int_equal(waitpid(-1, &st, WNOHANG), -1);   /* reaped */
+    assert_int_equal(errno, ECHILD);
+    assert_int_equal(count_entries(outdir), 0);          /* nothing left */
+    l_interrupted = 0;
+    unsetenv("GNUPLOT");
+    lua_close(L);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -430,6 +477,7 @@ int main(void)
         cmocka_unit_test(test_spawn_chatty_child),
         cmocka_unit_test(test_spawn_stop),
         cmocka_unit_test(test_outfile),
+        cmocka_unit_test(test_binding_interrupt),
     };
     return cmocka_run_group_tests(tests, setup_dir, remove_dir);
 }
