@@ -233,15 +233,14 @@ static void choose_target(lua_State *L, int t, const char *fn, struct target *g)
         return;
     }
     if (asked < 0) {
-        const char *from = "-t (flange.config.terminal)";
         tname = config_string(L, "terminal");
-        if (!tname) {
-            tname = getenv("FLANGE_TERMINAL");
-            from = "FLANGE_TERMINAL";
-        }
-        if (tname && *tname && (asked = plot_term_from_name(tname)) < 0)
-            luaL_error(L, "%s: the default terminal from %s must be %s, got '%s'",
-                       fn, from, term_list, tname);
+        if (tname && (asked = plot_term_from_name(tname)) < 0)
+            luaL_error(L, "%s: flange.config.terminal (-t) must be %s, got '%s'",
+                       fn, term_list, tname);
+        /* without the shell (which reports a bad value once, at start-up)
+         * the environment is read here; a bad value means the default */
+        if (!tname && (tname = getenv("FLANGE_TERMINAL")))
+            asked = plot_term_from_name(tname);
         if (asked < 0) asked = PLOT_DUMB;
         g->draw = asked != PLOT_NONE;
     }

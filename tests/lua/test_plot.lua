@@ -139,7 +139,7 @@ T.test("bad arguments name the field", function()
   T.raises(function() flange.plot{{y = {1}}, terminal = "x11"} end, "field 'terminal'", "x11")
   T.raises(function() flange.plot{{y = {1}}, title = 3} end, "field 'title'", "string")
   flange.config.terminal = "jpeg"
-  T.raises(function() flange.plot{{y = {1}}} end, "-t", "jpeg")
+  T.raises(function() flange.plot{{y = {1}}} end, "flange.config.terminal (-t)", "jpeg")
   flange.config.terminal = nil
   T.raises(function() flange.plot{{y = {1}}, script = "no such dir/x.gp", terminal = "none"} end,
            "cannot write the script", "No such file")

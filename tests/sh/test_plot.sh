@@ -52,8 +52,9 @@ FLANGE_TERMINAL=none "$FLANGE" -e "$sq print(flange.plot{{y = ys}})" >out.txt 2>
 check "none: no plot" [ "$(cat out.txt)" = "true" ]
 FLANGE_TERMINAL=png "$FLANGE" -e "$sq print(flange.plot{{y = ys}})" >out.txt 2>&1
 check "FLANGE_TERMINAL=png writes plot-1.png" [ "$(cat out.txt)" = "plot-1.png" -a -s plot-1.png ]
-FLANGE_TERMINAL=jpg "$FLANGE" -e "$sq flange.plot{{y = ys}}" >out.txt 2>&1
-check "bad FLANGE_TERMINAL named" has out.txt "FLANGE_TERMINAL must be dumb, png, svg, pdf or none, got 'jpg'"
+# a bad FLANGE_TERMINAL is the shell's to report, once; plots use dumb
+FLANGE_TERMINAL=jpg "$FLANGE" -e "$sq flange.plot{{y = ys, title = 'squares'}}" >out.txt 2>/dev/null
+check "bad FLANGE_TERMINAL: a text plot" has out.txt "squares"
 rm -f plot-1.png
 
 # --- gnuplot missing: the error says so and the script survives
