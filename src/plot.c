@@ -325,7 +325,10 @@ void plot_failure(char *buf, size_t len, const char *prog,
                   const spawn_result_t *r, const char *script)
 {
     char line[512], what[768];
+    const char *from = "\"/dev/stdin\" ";   /* how gnuplot names its input */
     spawn_last_line(r, line, sizeof line);
+    if (strncmp(line, from, strlen(from)) == 0)
+        memmove(line, line + strlen(from), strlen(line + strlen(from)) + 1);
     if (r->spawn_errno)
         snprintf(what, sizeof what, "cannot run gnuplot '%s': %s", prog,
                  strerror(r->spawn_errno));

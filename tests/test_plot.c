@@ -284,7 +284,7 @@ static void test_failure_message(void **state)
     r.exited = 1;
     r.exit_status = 1;
     strcpy(r.err, "\ngnuplot> set terminal foo\n     ^\n"
-                  "         line 0: unknown terminal type\n\n");
+                  "\"/dev/stdin\" line 0: unknown terminal type\n\n");
     r.errlen = strlen(r.err);
     plot_failure(msg, sizeof msg, "gnuplot", &r, NULL);
     assert_string_equal(msg,

@@ -281,15 +281,19 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
                 char *tmp, char *msg, size_t msglen)
 {
     const char *prog = getenv("GNUPLOT");
-    const char *argv[2];
+    const char *argv[3];
     spawn_result_t r;
     plot_text_t text;
     struct stat st;
     int status;
 
     if (!prog || !*prog) prog = "gnuplot";
+    /* gnuplot reads commands on stdin one byte per read(); named as a
+     * file, the same pipe is read through stdio's buffer: 100000 points
+     * plot in 0.3 s instead of 4 s */
     argv[0] = prog;
-    argv[1] = NULL;
+    argv[1] = "/dev/stdin";
+    argv[2] = NULL;
     if (g->output && outfile_temp(g->output, tmp) != FL_OK) {
         snprintf(msg, msglen, "cannot write '%s': %s", g->output, strerror(errno));
         return FL_EIO;
