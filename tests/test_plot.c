@@ -23,6 +23,7 @@
 #include <lualib.h>
 
 #include "lua/l_common.h"
+#include "model/result.h"
 #include "model/status.h"
 #include "outfile.h"
 #include "plot.h"
@@ -460,6 +461,42 @@ static void test_binding_interrupt(void **state)
     lua_close(L);
 }
 
+/* res:plot on a real result (the Result type of l_simulate.c): the script
+ * holds the named columns against s, with default labels and titles. */
+static void test_result_plot(void **state)
+{
+    const char *names[] = { "s", "y1", "psi1" };
+    const double rows[3][3] = { { 0, 0.25, 1e-3 }, { 12, 0.5, 2e-3 }, { 24, 0.75, NAN } };
+    char chunk[512], path[200], *text;
+    lua_State *L = luaL_newstate();
+    result_t *r = result_new(names, 3);
+    (void)state;
+    assert_non_null(r);
+    for (int i = 0; i < 3; i++) assert_int_equal(result_append(r, rows[i]), FL_OK);
+    luaL_openlibs(L);
+    luaL_requiref(L, "flange", luaopen_flange, 1);
+    lua_pop(L, 1);
+    l_result_push(L, r);
+    lua_setglobal(L, "res");
+    snprintf(path, sizeof path, "%s/res plot.gp", tmpdir);
+    snprintf(chunk, sizeof chunk,
+             "return res:plot{'y1', 'psi1', terminal = 'none', script = '%s'}", path);
+    assert_int_equal(luaL_dostring(L, chunk), LUA_OK);
+    text = slurp(path, NULL);
+    assert_non_null(text);
+    /* hand-written: s against itself is the x column; NaN is a gap */
+    assert_non_null(strstr(text, "set xlabel 's'\n"));
+    assert_non_null(strstr(text, "set ylabel 'y1, psi1'\n"));   /* no shared unit */
+    assert_non_null(strstr(text, "$d1 << EOD\n0 0.25\n12 0.5\n24 0.75\nEOD\n"));
+    assert_non_null(strstr(text, "$d2 << EOD\n0 0.001\n12 0.002\n24 NaN\nEOD\n"));
+    assert_non_null(strstr(text, "with lines title 'y1', \\\n     $d2 using 1:2 with lines title 'psi1'\n"));
+    free(text);
+    assert_int_not_equal(luaL_dostring(L, "return res:plot{'y9', terminal = 'none'}"), LUA_OK);
+    assert_non_null(strstr(lua_tostring(L, -1),
+                           ": Result:plot: no column 'y9' (columns: s y1 psi1)"));
+    lua_close(L);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -478,6 +515,7 @@ int main(void)
         cmocka_unit_test(test_spawn_stop),
         cmocka_unit_test(test_outfile),
         cmocka_unit_test(test_binding_interrupt),
+        cmocka_unit_test(test_result_plot),
     };
     return cmocka_run_group_tests(tests, setup_dir, remove_dir);
 }

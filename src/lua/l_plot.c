@@ -445,41 +445,41 @@ static void push_label(lua_State *L, int names, int count)
     luaL_pushresult(&b);
 }
 
-/* Push res[name]; raise, listing the columns, when it is not a column. */
-static void push_column(lua_State *L, const char *fn, const char *name)
+/* res:columns(), pushed: the result's column names in order. */
+static int push_columns(lua_State *L, const char *fn)
 {
-    if (lua_getfield(L, 1, name) == LUA_TTABLE) return;
-    lua_pop(L, 1);
-    if (lua_getfield(L, 1, "columns") == LUA_TFUNCTION) {
-        lua_pushvalue(L, 1);
-        lua_call(L, 1, 1);
-        if (lua_istable(L, -1)) {
-            luaL_Buffer b;
-            int t = lua_gettop(L);
-            luaL_buffinit(L, &b);
-            for (lua_Integer i = 1; i <= (lua_Integer)lua_rawlen(L, t); i++) {
-                if (i > 1) luaL_addstring(&b, " ");
-                lua_rawgeti(L, t, i);
-                luaL_addvalue(&b);
-            }
-            luaL_pushresult(&b);
-            luaL_error(L, "%s: no column '%s' (columns: %s)", fn, name,
-                       lua_tostring(L, -1));
-        }
-    }
-    luaL_error(L, "%s: no column '%s'", fn, name);
+    if ((lua_type(L, 1) != LUA_TUSERDATA && lua_type(L, 1) != LUA_TTABLE) ||
+        lua_getfield(L, 1, "columns") != LUA_TFUNCTION)
+        luaL_error(L, "%s: call it as res:plot{...} on a result, got %s for res",
+                   fn, l_typename(L, 1));
+    lua_pushvalue(L, 1);
+    lua_call(L, 1, 1);
+    if (!lua_istable(L, -1) || lua_rawlen(L, -1) == 0)
+        luaL_error(L, "%s: the result has no columns", fn);
+    return lua_gettop(L);
 }
 
-/* The first column (s of a simulation, R of a sweep): the default x. */
-static const char *first_column(lua_State *L, const char *fn)
+/* Push res[name]; raise, listing the columns, when it is not one. */
+static void push_column(lua_State *L, const char *fn, int cols, const char *name)
 {
-    if (lua_getfield(L, 1, "columns") == LUA_TFUNCTION) {
-        lua_pushvalue(L, 1);
-        lua_call(L, 1, 1);
-        if (lua_istable(L, -1) && lua_rawgeti(L, -1, 1) == LUA_TSTRING)
-            return lua_tostring(L, -1);   /* kept on the stack */
+    lua_Integer n = (lua_Integer)lua_rawlen(L, cols);
+    for (lua_Integer i = 1; i <= n; i++) {
+        int same;
+        lua_rawgeti(L, cols, i);
+        same = lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), name) == 0;
+        lua_pop(L, 1);
+        if (same) {
+            if (lua_getfield(L, 1, name) != LUA_TTABLE)
+                luaL_error(L, "%s: column '%s' is not an array", fn, name);
+            return;
+        }
     }
-    return luaL_error(L, "%s: the result has no columns", fn), NULL;
+    lua_getglobal(L, "table");
+    lua_getfield(L, -1, "concat");
+    lua_pushvalue(L, cols);
+    lua_pushliteral(L, " ");
+    lua_call(L, 2, 1);
+    luaL_error(L, "%s: no column '%s' (columns: %s)", fn, name, lua_tostring(L, -1));
 }
 
 /* res:plot{"y1", "y2", x = "s", with =, <flange.plot fields>} */
@@ -487,11 +487,8 @@ static int l_plot_result(lua_State *L)
 {
     const char *fn = "Result:plot";
     const char *xname, *with;
-    int opts, names, plot, ncol;
+    int opts, names, plot, ncol, cols;
 
-    if (lua_type(L, 1) != LUA_TUSERDATA && lua_type(L, 1) != LUA_TTABLE)
-        luaL_error(L, "%s: call it as res:plot{...}, got %s for res", fn,
-                   l_typename(L, 1));
     if (lua_type(L, 2) == LUA_TSTRING) {
         /* res:plot("y1") is short for res:plot{"y1"} */
         lua_createtable(L, 1, 0);
@@ -506,8 +503,13 @@ static int l_plot_result(lua_State *L)
     if (ncol == 0)
         luaL_error(L, "%s: name the columns to plot, e.g. res:plot{\"y1\", \"y2\"}", fn);
     luaL_checkstack(L, ncol + 20, fn);
+    cols = push_columns(L, fn);
     xname = l_get_string(L, opts, fn, "x", NULL);
-    if (!xname) xname = first_column(L, fn);
+    if (!xname) {
+        lua_rawgeti(L, cols, 1);
+        xname = lua_tostring(L, -1);   /* kept on the stack */
+        if (!xname) luaL_error(L, "%s: the result's first column has no name", fn);
+    }
     with = l_get_string(L, opts, fn, "with", NULL);
     if (with && plot_check_with(with))
         luaL_error(L, "%s: field 'with' must be a plot style (lines, points, "
@@ -538,13 +540,13 @@ static int l_plot_result(lua_State *L)
             lua_pop(L, 1);
         }
     }
-    push_column(L, fn, xname);
+    push_column(L, fn, cols, xname);
     for (int i = 1; i <= ncol; i++) {
         lua_createtable(L, 0, 4);
         lua_pushvalue(L, -2);
         lua_setfield(L, -2, "x");
         lua_rawgeti(L, names, i);
-        push_column(L, fn, lua_tostring(L, -1));
+        push_column(L, fn, cols, lua_tostring(L, -1));
         lua_setfield(L, -3, "y");
         lua_setfield(L, -2, "title");
         if (with) {
