@@ -17,12 +17,6 @@ local function read(path)
   return s
 end
 
-local function exists(path)
-  local f = io.open(path, "rb")
-  if f then f:close() end
-  return f ~= nil
-end
-
 local function files()
   local p = io.popen("ls -A '" .. dir:gsub("'", "'\\''") .. "'")
   local list = {}
