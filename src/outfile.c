@@ -9,10 +9,25 @@
 #include "model/status.h"
 #include "outfile.h"
 
+/* An existing path that is not a regular file (/dev/null, /dev/full, a
+ * FIFO, /dev/stdout) is written in place: a temporary renamed over it
+ * would replace the device, and as root that succeeds. */
+static int is_special(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+}
+
 int outfile_temp(const char *path, char *tmp)
 {
+    struct stat st;
     int fd;
     strcpy(tmp, path);
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        errno = EISDIR;
+        return FL_EIO;
+    }
+    if (is_special(path)) return FL_OK;
     strcat(tmp, ".XXXXXX");
     fd = mkstemp(tmp);
     if (fd < 0) return FL_EIO;
@@ -22,7 +37,9 @@ int outfile_temp(const char *path, char *tmp)
 
 int outfile_commit(const char *tmp, const char *path)
 {
-    mode_t mask = umask(0);
+    mode_t mask;
+    if (strcmp(tmp, path) == 0) return FL_OK;
+    mask = umask(0);
     umask(mask);
     if (chmod(tmp, 0666 & ~mask) < 0 || rename(tmp, path) < 0) {
         int e = errno;
@@ -33,6 +50,13 @@ int outfile_commit(const char *tmp, const char *path)
     return FL_OK;
 }
 
+void outfile_discard(const char *tmp, const char *path)
+{
+    int e = errno;
+    if (strcmp(tmp, path) != 0) unlink(tmp);
+    errno = e;
+}
+
 int outfile_write(const char *path, const char *data, size_t len)
 {
     char *tmp = malloc(strlen(path) + 8);
@@ -41,8 +65,9 @@ int outfile_write(const char *path, const char *data, size_t len)
     if (!tmp) { errno = ENOMEM; return FL_EIO; }
     if (outfile_temp(path, tmp) != FL_OK) { e = errno; free(tmp); errno = e; return FL_EIO; }
     f = fopen(tmp, "wb");
+    /* fsync only a regular file: a device or pipe may refuse it */
     if (!f || fwrite(data, 1, len, f) != len || fflush(f) != 0 ||
-        fsync(fileno(f)) != 0) {
+        (strcmp(tmp, path) != 0 && fsync(fileno(f)) != 0)) {
         e = errno;
         if (f) fclose(f);
         goto fail;
@@ -52,7 +77,7 @@ int outfile_write(const char *path, const char *data, size_t len)
     free(tmp);
     return FL_OK;
 fail:
-    unlink(tmp);
+    outfile_discard(tmp, path);
     free(tmp);
     errno = e;
     return FL_EIO;

@@ -417,6 +417,28 @@ static void test_outfile(void **state)
     /* a file in the way of a directory */
     snprintf(path, sizeof path, "%s/it's.gp/sub", dir);
     assert_int_equal(outfile_mkdirs(path), FL_EIO);
+
+    /* a device is written in place, never replaced by a renamed temporary
+     * (as root the rename would succeed and /dev/full become a file) */
+    {
+        struct stat sb;
+        char tmp[32];
+        assert_int_equal(outfile_write("/dev/full", "x", 1), FL_EIO);
+        assert_int_equal(errno, ENOSPC);
+        assert_int_equal(stat("/dev/full", &sb), 0);
+        assert_true(S_ISCHR(sb.st_mode));
+        assert_int_equal(outfile_write("/dev/null", "x", 1), FL_OK);
+        assert_int_equal(stat("/dev/null", &sb), 0);
+        assert_true(S_ISCHR(sb.st_mode));
+        assert_int_equal(outfile_temp("/dev/null", tmp), FL_OK);
+        assert_string_equal(tmp, "/dev/null");
+        outfile_discard(tmp, "/dev/null");            /* must not unlink it */
+        assert_int_equal(stat("/dev/null", &sb), 0);
+        assert_int_equal(outfile_commit(tmp, "/dev/null"), FL_OK);
+        /* a directory is refused with EISDIR */
+        assert_int_equal(outfile_write(dir, "x", 1), FL_EIO);
+        assert_int_equal(errno, EISDIR);
+    }
 }
 
 static void on_alarm_interrupt(int sig) { (void)sig; l_interrupted = 1; }

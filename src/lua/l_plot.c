@@ -302,7 +302,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
     plot_script(&text, spec, g->output ? tmp : NULL);
     if (text.failed) {
         plot_text_free(&text);
-        if (g->output) unlink(tmp);
+        if (g->output) outfile_discard(tmp, g->output);
         snprintf(msg, msglen, "out of memory");
         return FL_ENOMEM;
     }
@@ -310,7 +310,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
     status = spawn_filter(argv, text.s, text.len, &l_interrupted, &r);
     plot_text_free(&text);
     if (status == FL_OK && g->output &&
-        (stat(tmp, &st) < 0 || st.st_size == 0)) {
+        (stat(tmp, &st) < 0 || (S_ISREG(st.st_mode) && st.st_size == 0))) {
         snprintf(msg, msglen, "gnuplot '%s' wrote nothing to '%s'", prog, g->output);
         status = FL_EIO;
     } else if (status == FL_OK && g->output && outfile_commit(tmp, g->output) != FL_OK) {
@@ -324,7 +324,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
         plot_failure(msg, msglen, prog, &r, g->script);
     }
     if (status != FL_OK) {
-        if (g->output) unlink(tmp);
+        if (g->output) outfile_discard(tmp, g->output);
     } else if (r.errlen) {
         pass_warnings(fn, &r);
     }
