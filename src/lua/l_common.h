@@ -67,9 +67,6 @@ creep_t *l_creep_check(lua_State *L, int idx, const char *fn, const char *field)
 /* A wheelset or truck userdata, as a vehicle. */
 const vehicle_t *l_vehicle_check(lua_State *L, int idx, const char *fn, const char *field);
 track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field);
-/* The message of the last failed track force callback P(s) (after
- * FL_ECALLBACK from track_force). */
-const char *l_track_message(void);
 result_t *l_result_check(lua_State *L, int idx, const char *fn);
 void l_result_push(lua_State *L, result_t *r);    /* takes ownership */
 

@@ -8,10 +8,6 @@
 #include "lua/l_common.h"
 #include "model/status.h"
 
-/* Registry key of a weak-valued table: force callback context (the track
- * userdata's address) -> the track userdata, whose user value 1 is P(s).
- * Weak, so a P that refers to its own track does not keep it alive. */
-#define FORCE_FNS "flange.track.force_fns"
 #define CONSTANT_LENGTH 63360.0   /* flange.track{radius =} default: 1 mile in inches */
 
 typedef struct l_seg {
@@ -26,12 +22,6 @@ typedef struct l_track {
 static const char *const kind_name[] = {
     [TRACK_TANGENT] = "tangent", [TRACK_SPIRAL] = "spiral", [TRACK_CURVE] = "curve"
 };
-
-/* The last P(s) failure, for trk:force and (through l_track_message) for
- * bindings that run the vehicle. */
-static char force_msg[512];
-
-const char *l_track_message(void) { return force_msg; }
 
 /* ---- segments ---- */
 
@@ -122,47 +112,13 @@ track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field)
     return u->t;
 }
 
-/* P(s) from Lua, under lua_pcall: the message is kept in force_msg and the
- * core gets FL_ECALLBACK, so no Lua error jumps through its frames. */
+/* P(s) from Lua: l_callback_call runs it under lua_pcall and keeps the
+ * message, so no Lua error jumps through the core's frames. */
 static int force_callback(void *ctx, double s, double *P)
 {
-    lua_State *L = l_callback_state();
-    int top, ok;
-    if (!L) {
-        snprintf(force_msg, sizeof force_msg, "P(s): no Lua state to call it in");
-        return FL_ECALLBACK;
-    }
-    top = lua_gettop(L);
-    if (!lua_checkstack(L, 4)) {
-        snprintf(force_msg, sizeof force_msg, "P(s): Lua stack overflow");
-        return FL_ECALLBACK;
-    }
-    lua_getfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
-    if (lua_rawgetp(L, -1, ctx) != LUA_TUSERDATA ||
-        lua_getiuservalue(L, -1, 1) != LUA_TFUNCTION) {
-        lua_settop(L, top);
-        snprintf(force_msg, sizeof force_msg, "P(s): the function is gone");
-        return FL_ECALLBACK;
-    }
-    lua_pushnumber(L, s);
-    if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
-        const char *m = lua_tostring(L, -1);
-        snprintf(force_msg, sizeof force_msg, "P(s) at s = %.10g: %s", s,
-                 m ? m : "(error object is not a string)");
-        lua_settop(L, top);
-        return FL_ECALLBACK;
-    }
-    ok = lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1));
-    if (ok) {
-        *P = lua_tonumber(L, -1);
-    } else {
-        snprintf(force_msg, sizeof force_msg,
-                 "P(s) at s = %.10g must return a finite number, got %s", s,
-                 lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number"
-                                                : luaL_typename(L, -1));
-    }
-    lua_settop(L, top);
-    return ok ? FL_OK : FL_ECALLBACK;
+    char what[64];
+    snprintf(what, sizeof what, "P(s) at s = %.10g", s);
+    return l_callback_call(ctx, what, &s, 1, P, 1);
 }
 
 static int has_field(lua_State *L, int t, const char *field)
@@ -287,10 +243,7 @@ static int l_track_new(lua_State *L)
     } else if (pty == LUA_TFUNCTION) {
         lua_pushvalue(L, 3);
         lua_setiuservalue(L, 4, 1);
-        lua_getfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
-        lua_pushvalue(L, 4);
-        lua_rawsetp(L, -2, u);
-        lua_pop(L, 1);
+        l_callback_register(L, u, 3);
         track_set_force_fn(u->t, force_callback, u);
     } else if (speedmode) {
         track_set_speed(u->t, speed, Wb, gauge, gravity);
@@ -312,7 +265,8 @@ static int eval1(lua_State *L, const track_t *t, enum quantity q, double s,
     case Q_CANT: v = track_cant(t, s); break;
     case Q_FORCE: {
         int st = track_force(t, s, &v);
-        if (st == FL_ECALLBACK) return luaL_error(L, "%s: %s", fn, force_msg);
+        if (st == FL_ECALLBACK)
+            return luaL_error(L, "%s: %s", fn, l_callback_message());
         if (st != FL_OK) return luaL_error(L, "%s: %s", fn, fl_strerror(st));
         break;
     }
@@ -492,11 +446,5 @@ void l_track_open(lua_State *L)
     /* a segment is plain data: Lua frees it, there is nothing to close */
     new_class(L, L_SEGMENT_MT, no_methods, l_seg_index, l_seg_tostring, NULL);
     new_class(L, L_TRACK_MT, track_methods, NULL, l_track_tostring, l_track_close);
-    lua_newtable(L);
-    lua_createtable(L, 0, 1);
-    lua_pushliteral(L, "v");
-    lua_setfield(L, -2, "__mode");
-    lua_setmetatable(L, -2);
-    lua_setfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
     luaL_setfuncs(L, funcs, 0);
 }

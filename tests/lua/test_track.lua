@@ -136,9 +136,9 @@ T.test("P given directly", function()
   T.raises(function() flange.track{radius = 1, P = function() error("boom") end}:force(1) end,
            "Track:force", "P(s) at s = 1", "boom")
   T.raises(function() flange.track{radius = 1, P = function() return "x" end}:force(1) end,
-           "Track:force", "finite number", "string")
+           "Track:force", "P(s) at s = 1", "must return 1 number", "string")
   T.raises(function() flange.track{radius = 1, P = function() return 0/0 end}:force(1) end,
-           "finite number")
+           "P(s) at s = 1", "nan")
   T.raises(function() flange.track{radius = 1, P = "x"} end, "flange.track", "'P'", "function")
   T.raises(function() flange.track{radius = 1, P = 1, speed = 2, body_weight = 1} end,
            "either P or speed")
