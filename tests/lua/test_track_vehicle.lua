@@ -1,0 +1,115 @@
+-- A truck on scheduled track (issue 4, item 6): the vehicle uses each
+-- axle's own curvature and the exact turn integrals, and the results obey
+-- what the theory says about spirals, reverse curves and balance speed.
+local T = require "testlib"
+local U = flange.units
+local mm = U.mm
+
+-- S1002 wheels (flanged), neutral point for a 0.3 in flange clearance,
+-- Cooperrider creep; a flexible truck of 100 in wheelbase.
+local s1002 = flange.profile.load(flange.data("s1002-wheel-mbench-v3.prw"),
+                                  { scale = mm, flip = true, to = 69 * mm })
+local delta0 = flange.profile.neutral(s1002, { clearance = 0.3 })
+local ws = flange.wheelset{ r = 18, l = 30, W = 20000, profile = s1002, delta0 = delta0,
+                            creep = flange.creep.cooperrider{ f = 1e6, mu = 0.3 } }
+local a = 50
+local truck = flange.truck{ wheelset = ws, a = a, kL = 2e4, kR = 3e7 }
+local R = 600 * U.ft
+
+local function entry(radius, extra)
+  local t = { flange.tangent{ length = 300 }, flange.spiral{ length = 1800 },
+              flange.curve{ radius = radius, length = 3000, cant = 3 },
+              flange.spiral{ length = 1800 }, flange.tangent{ length = 600 } }
+  for k, v in pairs(extra or {}) do t[k] = v end
+  return flange.track(t)
+end
+
+-- Quasi-static motion forgets how it got onto a curve: a truck that came
+-- through a spiral and one put at rest on the centreline of the same curve
+-- end in the same steady state.  Both runs are first checked to be
+-- stationary (the last 1000 in move the state by less than 1e-9), so what
+-- is left of their transients is below that; tolerance 1e-8 in, 1e-9 rad.
+T.test("through a spiral or from rest: the same steady state on the curve", function()
+  local via = flange.simulate(truck, flange.track{ flange.tangent{ length = 300 },
+    flange.spiral{ length = 1800 }, flange.curve{ radius = R, length = 4000 } }, { every = 100 })
+  local rest = flange.simulate(truck, flange.track{ radius = R, length = 4000 }, { every = 100 })
+  local n, m = #via, #rest
+  for _, c in ipairs{ "y1", "psi1", "y2", "psi2" } do
+    T.near(via[c][n], via[c][n - 10], 1e-9, c .. " stationary after the spiral")
+    T.near(rest[c][m], rest[c][m - 10], 1e-9, c .. " stationary from rest")
+    T.near(via[c][n], rest[c][m], c:sub(1, 1) == "y" and 1e-8 or 1e-9, c .. " the same")
+  end
+  T.truthy(via.y1[n] > 0.2, "the leading axle runs out toward its flange")
+end)
+
+-- MODEL sec. 9.4 on a whole schedule: the curve the other way (negative
+-- radii, the same cant on its own outer rail, the same speed) mirrors the
+-- run, y -> -y and psi -> -psi, with the two wheels of each axle swapped.
+-- The profile is g = 0.05 u + 2 u^3 (contact angle rising to 0.59 at 0.3
+-- in, r1 - r2 non-linear) because its slope is even, t1 = t2, so MODEL's
+-- yaw couple Mg = W l psi (t1 - t2) vanishes: as written that couple does
+-- not change sign under the mirror (psi and t1 - t2 both do), so with S1002
+-- the mirrored runs differ by about 5e-4 in (reported to the lead).
+-- The arithmetic mirrors but for the order of a few sums: 1e-10 in/rad.
+T.test("a reverse schedule mirrors y and psi", function()
+  local cubic = flange.wheelset{ r = 18, l = 30, W = 20000, profile = flange.profile.poly{ 0, 0.05, 0, 2 },
+                                 creep = flange.creep.cooperrider{ f = 1e6, mu = 0.3 } }
+  local tr = flange.truck{ wheelset = cubic, a = a, kL = 2e4, kR = 3e7 }
+  local extra = { speed = 30 * U.mph, body_weight = 40000 }
+  local plus = flange.simulate(tr, entry(R, extra), { every = 50 })
+  local minus = flange.simulate(tr, entry(-R, extra), { every = 50 })
+  T.eq(#plus, #minus, "rows")
+  T.truthy(plus:max("y1") > 0.2, "the leading axle runs well out")
+  for _, c in ipairs{ "y1", "psi1", "y2", "psi2", "y3", "psi3", "P", "kappa1" } do
+    local p, m = plus[c], minus[c]
+    for i = 1, #p do T.near(m[i], -p[i], 1e-10, c .. " at s = " .. plus.s[i]) end
+  end
+  for i = 1, #plus do
+    T.near(minus.LV12[i], plus.LV11[i], 1e-10, "LV of the outer wheel at s = " .. plus.s[i])
+  end
+end)
+
+-- Each axle sees the curvature at its own position s + a, s - a: in the
+-- entry spiral (k' = 1/(R 1800)) kappa1 - kappa2 = 2 a k', the change of
+-- curvature over the wheelbase; on the curve both are 1/R.  Same formula
+-- as the track's: 1e-12 relative.
+T.test("axle curvatures in the spiral differ by the change over the wheelbase", function()
+  local trk = entry(R)
+  local res = flange.simulate(truck, trk, { every = 100 })
+  local kp = 1 / (R * 1800)
+  local n = 0
+  for i = 1, #res do
+    local s = res.s[i]
+    if s - a >= 300 and s + a <= 2100 then
+      T.rnear(res.kappa1[i] - res.kappa2[i], 2 * a * kp, 1e-12, "kappa1 - kappa2 at s = " .. s)
+      T.rnear(res.kappa1[i], trk:curvature(s + a), 1e-12, "kappa1 at s = " .. s)
+      n = n + 1
+    elseif s - a >= 2100 and s + a <= 5100 then
+      T.rnear(res.kappa1[i], 1 / R, 1e-12, "kappa1 on the curve")
+      T.rnear(res.kappa2[i], 1 / R, 1e-12, "kappa2 on the curve")
+    end
+  end
+  T.truthy(n >= 10, "rows in the spiral")
+end)
+
+-- At the balance speed of the cant the frame force is zero everywhere,
+-- spirals included (kappa and cant ramp together): the P column is 0 to
+-- 1e-12 of the cant term Wb cant/G.
+T.test("at the balance speed the frame force P is zero along the run", function()
+  local V = flange.balance_speed{ radius = R, cant = 3 }
+  local res = flange.simulate(truck, entry(R, { speed = V, body_weight = 40000 }), { every = 100 })
+  for i = 1, #res do T.near(res.P[i], 0, 1e-12 * 40000 * 3 / 59.5, "P at s = " .. res.s[i]) end
+  -- and at 1.5 V the curve has P = (1.5^2 - 1) Wb cant/G
+  local fast = flange.simulate(truck, entry(R, { speed = 1.5 * V, body_weight = 40000 }),
+                               { from = 3000, to = 3100, every = 100 })
+  T.rnear(fast.P[1], 1.25 * 40000 * 3 / 59.5, 1e-12, "P at 1.5 V")
+end)
+
+T.test("simulate runs from the start to the end of the track by default", function()
+  local trk = entry(R)
+  local res = flange.simulate(truck, trk, { every = 100 })
+  T.eq(res.s[1], 0, "first row at s = 0")
+  T.near(res.s[#res], trk:length(), 1e-9, "last row at the end")
+end)
+
+T.done()
