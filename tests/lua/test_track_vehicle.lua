@@ -45,19 +45,14 @@ end)
 -- MODEL sec. 9.4 on a whole schedule: the curve the other way (negative
 -- radii, the same cant on its own outer rail, the same speed) mirrors the
 -- run, y -> -y and psi -> -psi, with the two wheels of each axle swapped.
--- The profile is g = 0.05 u + 2 u^3 (contact angle rising to 0.59 at 0.3
--- in, r1 - r2 non-linear) because its slope is even, t1 = t2, so MODEL's
--- yaw couple Mg = W l psi (t1 - t2) vanishes: as written that couple does
--- not change sign under the mirror (psi and t1 - t2 both do), so with S1002
--- the mirrored runs differ by about 5e-4 in (reported to the lead).
--- The arithmetic mirrors but for the order of a few sums: 1e-10 in/rad.
+-- With the flanged S1002 this needs a yaw couple that is odd under the
+-- mirror (wheelset.c: W l psi |t1 - t2|; with MODEL's literal t1 - t2 the
+-- mirrored runs differed by 5e-4 in).  The arithmetic mirrors but for the
+-- order of a few sums: 1e-10 in/rad.
 T.test("a reverse schedule mirrors y and psi", function()
-  local cubic = flange.wheelset{ r = 18, l = 30, W = 20000, profile = flange.profile.poly{ 0, 0.05, 0, 2 },
-                                 creep = flange.creep.cooperrider{ f = 1e6, mu = 0.3 } }
-  local tr = flange.truck{ wheelset = cubic, a = a, kL = 2e4, kR = 3e7 }
   local extra = { speed = 30 * U.mph, body_weight = 40000 }
-  local plus = flange.simulate(tr, entry(R, extra), { every = 50 })
-  local minus = flange.simulate(tr, entry(-R, extra), { every = 50 })
+  local plus = flange.simulate(truck, entry(R, extra), { every = 50 })
+  local minus = flange.simulate(truck, entry(-R, extra), { every = 50 })
   T.eq(#plus, #minus, "rows")
   T.truthy(plus:max("y1") > 0.2, "the leading axle runs well out")
   for _, c in ipairs{ "y1", "psi1", "y2", "psi2", "y3", "psi3", "P", "kappa1" } do
