@@ -47,16 +47,23 @@ static int l_seg_index(lua_State *L)
 {
     const l_seg_t *g = luaL_checkudata(L, 1, L_SEGMENT_MT);
     const char *k = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
-    lua_getmetatable(L, 1);
-    lua_getfield(L, -1, "methods");
-    lua_pushvalue(L, 2);
-    if (lua_rawget(L, -2) != LUA_TNIL || !k) return 1;
+    if (l_push_method(L, 1, 2) || !k) {
+        if (!k) lua_pushnil(L);
+        return 1;
+    }
     if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name[g->kind]);
     else if (strcmp(k, "length") == 0) lua_pushnumber(L, g->len);
     else if (strcmp(k, "radius") == 0 && g->kind == TRACK_CURVE) lua_pushnumber(L, g->radius);
     else if (strcmp(k, "cant") == 0 && g->kind == TRACK_CURVE) lua_pushnumber(L, g->cant);
     else lua_pushnil(L);
     return 1;
+}
+
+/* A segment is plain data that Lua frees itself: nothing to release. */
+static int l_seg_gc(lua_State *L)
+{
+    (void)L;
+    return 0;
 }
 
 static int new_segment(lua_State *L, enum track_seg_kind kind)
@@ -107,8 +114,10 @@ static int l_track_close(lua_State *L)
 track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field)
 {
     l_track_t *u = luaL_testudata(L, idx, L_TRACK_MT);
-    if (!u || !u->t)
+    if (!u)
         l_field_error(L, fn, field, "a track (flange.track{...})", idx);
+    if (!u->t)
+        luaL_error(L, "%s: field '%s': the track is closed", fn, field);
     return u->t;
 }
 
@@ -241,9 +250,7 @@ static int l_track_new(lua_State *L)
     if (pty == LUA_TNUMBER) {
         track_set_force_const(u->t, P);
     } else if (pty == LUA_TFUNCTION) {
-        lua_pushvalue(L, 3);
-        lua_setiuservalue(L, 4, 1);
-        l_callback_register(L, u, 3);
+        l_callback_keep(L, 3, u);
         track_set_force_fn(u->t, force_callback, u);
     } else if (speedmode) {
         track_set_speed(u->t, speed, Wb, gauge, gravity);
@@ -267,7 +274,7 @@ static int eval1(lua_State *L, const track_t *t, enum quantity q, double s,
         int st = track_force(t, s, &v);
         if (st == FL_ECALLBACK)
             return luaL_error(L, "%s: %s", fn, l_callback_message());
-        if (st != FL_OK) return luaL_error(L, "%s: %s", fn, fl_strerror(st));
+        if (st != FL_OK) return l_status_error(L, fn, st, NULL);
         break;
     }
     }
@@ -405,29 +412,10 @@ static int l_balance_speed(lua_State *L)
     return 1;
 }
 
-static void new_class(lua_State *L, const char *mt, const luaL_Reg *methods,
-                      lua_CFunction index, lua_CFunction tostring, lua_CFunction gc)
+static int l_track_index(lua_State *L)
 {
-    if (luaL_newmetatable(L, mt)) {
-        lua_newtable(L);
-        luaL_setfuncs(L, methods, 0);
-        lua_pushvalue(L, -1);
-        lua_setfield(L, -3, "methods");
-        if (index) {
-            lua_pop(L, 1);
-            lua_pushcfunction(L, index);
-        }
-        lua_setfield(L, -2, "__index");
-        lua_pushcfunction(L, tostring);
-        lua_setfield(L, -2, "__tostring");
-        if (gc) {
-            lua_pushcfunction(L, gc);
-            lua_setfield(L, -2, "__gc");
-            lua_pushcfunction(L, gc);
-            lua_setfield(L, -2, "__close");
-        }
-    }
-    lua_pop(L, 1);
+    if (!l_push_method(L, 1, 2)) lua_pushnil(L);
+    return 1;
 }
 
 void l_track_open(lua_State *L)
@@ -443,8 +431,12 @@ void l_track_open(lua_State *L)
         { "track", l_track_new }, { "tangent", l_tangent }, { "spiral", l_spiral },
         { "curve", l_curve }, { "balance_speed", l_balance_speed }, { NULL, NULL }
     };
-    /* a segment is plain data: Lua frees it, there is nothing to close */
-    new_class(L, L_SEGMENT_MT, no_methods, l_seg_index, l_seg_tostring, NULL);
-    new_class(L, L_TRACK_MT, track_methods, NULL, l_track_tostring, l_track_close);
+    l_new_class(L, L_SEGMENT_MT, no_methods, l_seg_index, l_seg_tostring, l_seg_gc);
+    l_new_class(L, L_TRACK_MT, track_methods, l_track_index, l_track_tostring, l_track_close);
+    /* the track owns C memory: `local trk <close> = ...` frees it early */
+    luaL_getmetatable(L, L_TRACK_MT);
+    lua_pushcfunction(L, l_track_close);
+    lua_setfield(L, -2, "__close");
+    lua_pop(L, 1);
     luaL_setfuncs(L, funcs, 0);
 }

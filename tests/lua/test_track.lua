@@ -162,7 +162,7 @@ T.test("close", function()
     local trk <close> = flange.track{radius = 1000}
     ref = trk
   end
-  T.raises(function() ref:heading(1) end, "Track:heading")
+  T.raises(function() ref:heading(1) end, "Track:heading", "closed")
   T.truthy(tostring(ref):find("closed"), "tostring of a closed track")
 end)
 
