@@ -609,17 +609,12 @@ static void push_detail(lua_State *L, const sim_t *c, int st)
     lua_pushliteral(L, "");
 }
 
-/* The failed callback's message.  Profiles and laws report through
- * l_callback_message (cleared before the run); a track's P(s) keeps its
- * own. */
+/* The failed callback's message: profiles, laws and a track's P(s) all
+ * report through l_callback_message (cleared before the run). */
 static const char *callback_message(const track_t *trk)
 {
-    static const char *const fallback = "a user callback failed";
-    const char *m = l_callback_message();
-    if (strcmp(m, fallback) == 0 && trk->force_mode == TRACK_FORCE_FN &&
-        l_track_message()[0])
-        return l_track_message();
-    return m;
+    (void)trk;
+    return l_callback_message();
 }
 
 static void fmt_num(char *buf, size_t n, double x)

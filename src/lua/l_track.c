@@ -8,10 +8,6 @@
 #include "lua/l_common.h"
 #include "model/status.h"
 
-/* Registry key of a weak-valued table: force callback context (the track
- * userdata's address) -> the track userdata, whose user value 1 is P(s).
- * Weak, so a P that refers to its own track does not keep it alive. */
-#define FORCE_FNS "flange.track.force_fns"
 #define CONSTANT_LENGTH 63360.0   /* flange.track{radius =} default: 1 mile in inches */
 
 typedef struct l_seg {
@@ -26,12 +22,6 @@ typedef struct l_track {
 static const char *const kind_name[] = {
     [TRACK_TANGENT] = "tangent", [TRACK_SPIRAL] = "spiral", [TRACK_CURVE] = "curve"
 };
-
-/* The last P(s) failure, for trk:force and (through l_track_message) for
- * bindings that run the vehicle. */
-static char force_msg[512];
-
-const char *l_track_message(void) { return force_msg; }
 
 /* ---- segments ---- */
 
@@ -57,16 +47,23 @@ static int l_seg_index(lua_State *L)
 {
     const l_seg_t *g = luaL_checkudata(L, 1, L_SEGMENT_MT);
     const char *k = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
-    lua_getmetatable(L, 1);
-    lua_getfield(L, -1, "methods");
-    lua_pushvalue(L, 2);
-    if (lua_rawget(L, -2) != LUA_TNIL || !k) return 1;
+    if (l_push_method(L, 1, 2) || !k) {
+        if (!k) lua_pushnil(L);
+        return 1;
+    }
     if (strcmp(k, "kind") == 0) lua_pushstring(L, kind_name[g->kind]);
     else if (strcmp(k, "length") == 0) lua_pushnumber(L, g->len);
     else if (strcmp(k, "radius") == 0 && g->kind == TRACK_CURVE) lua_pushnumber(L, g->radius);
     else if (strcmp(k, "cant") == 0 && g->kind == TRACK_CURVE) lua_pushnumber(L, g->cant);
     else lua_pushnil(L);
     return 1;
+}
+
+/* A segment is plain data that Lua frees itself: nothing to release. */
+static int l_seg_gc(lua_State *L)
+{
+    (void)L;
+    return 0;
 }
 
 static int new_segment(lua_State *L, enum track_seg_kind kind)
@@ -117,52 +114,20 @@ static int l_track_close(lua_State *L)
 track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field)
 {
     l_track_t *u = luaL_testudata(L, idx, L_TRACK_MT);
-    if (!u || !u->t)
+    if (!u)
         l_field_error(L, fn, field, "a track (flange.track{...})", idx);
+    if (!u->t)
+        luaL_error(L, "%s: field '%s': the track is closed", fn, field);
     return u->t;
 }
 
-/* P(s) from Lua, under lua_pcall: the message is kept in force_msg and the
- * core gets FL_ECALLBACK, so no Lua error jumps through its frames. */
+/* P(s) from Lua: l_callback_call runs it under lua_pcall and keeps the
+ * message, so no Lua error jumps through the core's frames. */
 static int force_callback(void *ctx, double s, double *P)
 {
-    lua_State *L = l_callback_state();
-    int top, ok;
-    if (!L) {
-        snprintf(force_msg, sizeof force_msg, "P(s): no Lua state to call it in");
-        return FL_ECALLBACK;
-    }
-    top = lua_gettop(L);
-    if (!lua_checkstack(L, 4)) {
-        snprintf(force_msg, sizeof force_msg, "P(s): Lua stack overflow");
-        return FL_ECALLBACK;
-    }
-    lua_getfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
-    if (lua_rawgetp(L, -1, ctx) != LUA_TUSERDATA ||
-        lua_getiuservalue(L, -1, 1) != LUA_TFUNCTION) {
-        lua_settop(L, top);
-        snprintf(force_msg, sizeof force_msg, "P(s): the function is gone");
-        return FL_ECALLBACK;
-    }
-    lua_pushnumber(L, s);
-    if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
-        const char *m = lua_tostring(L, -1);
-        snprintf(force_msg, sizeof force_msg, "P(s) at s = %.10g: %s", s,
-                 m ? m : "(error object is not a string)");
-        lua_settop(L, top);
-        return FL_ECALLBACK;
-    }
-    ok = lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1));
-    if (ok) {
-        *P = lua_tonumber(L, -1);
-    } else {
-        snprintf(force_msg, sizeof force_msg,
-                 "P(s) at s = %.10g must return a finite number, got %s", s,
-                 lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number"
-                                                : luaL_typename(L, -1));
-    }
-    lua_settop(L, top);
-    return ok ? FL_OK : FL_ECALLBACK;
+    char what[64];
+    snprintf(what, sizeof what, "P(s) at s = %.10g", s);
+    return l_callback_call(ctx, what, &s, 1, P, 1);
 }
 
 static int has_field(lua_State *L, int t, const char *field)
@@ -285,12 +250,7 @@ static int l_track_new(lua_State *L)
     if (pty == LUA_TNUMBER) {
         track_set_force_const(u->t, P);
     } else if (pty == LUA_TFUNCTION) {
-        lua_pushvalue(L, 3);
-        lua_setiuservalue(L, 4, 1);
-        lua_getfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
-        lua_pushvalue(L, 4);
-        lua_rawsetp(L, -2, u);
-        lua_pop(L, 1);
+        l_callback_keep(L, 3, u);
         track_set_force_fn(u->t, force_callback, u);
     } else if (speedmode) {
         track_set_speed(u->t, speed, Wb, gauge, gravity);
@@ -312,8 +272,9 @@ static int eval1(lua_State *L, const track_t *t, enum quantity q, double s,
     case Q_CANT: v = track_cant(t, s); break;
     case Q_FORCE: {
         int st = track_force(t, s, &v);
-        if (st == FL_ECALLBACK) return luaL_error(L, "%s: %s", fn, force_msg);
-        if (st != FL_OK) return luaL_error(L, "%s: %s", fn, fl_strerror(st));
+        if (st == FL_ECALLBACK)
+            return luaL_error(L, "%s: %s", fn, l_callback_message());
+        if (st != FL_OK) return l_status_error(L, fn, st, NULL);
         break;
     }
     }
@@ -451,29 +412,10 @@ static int l_balance_speed(lua_State *L)
     return 1;
 }
 
-static void new_class(lua_State *L, const char *mt, const luaL_Reg *methods,
-                      lua_CFunction index, lua_CFunction tostring, lua_CFunction gc)
+static int l_track_index(lua_State *L)
 {
-    if (luaL_newmetatable(L, mt)) {
-        lua_newtable(L);
-        luaL_setfuncs(L, methods, 0);
-        lua_pushvalue(L, -1);
-        lua_setfield(L, -3, "methods");
-        if (index) {
-            lua_pop(L, 1);
-            lua_pushcfunction(L, index);
-        }
-        lua_setfield(L, -2, "__index");
-        lua_pushcfunction(L, tostring);
-        lua_setfield(L, -2, "__tostring");
-        if (gc) {
-            lua_pushcfunction(L, gc);
-            lua_setfield(L, -2, "__gc");
-            lua_pushcfunction(L, gc);
-            lua_setfield(L, -2, "__close");
-        }
-    }
-    lua_pop(L, 1);
+    if (!l_push_method(L, 1, 2)) lua_pushnil(L);
+    return 1;
 }
 
 void l_track_open(lua_State *L)
@@ -489,14 +431,12 @@ void l_track_open(lua_State *L)
         { "track", l_track_new }, { "tangent", l_tangent }, { "spiral", l_spiral },
         { "curve", l_curve }, { "balance_speed", l_balance_speed }, { NULL, NULL }
     };
-    /* a segment is plain data: Lua frees it, there is nothing to close */
-    new_class(L, L_SEGMENT_MT, no_methods, l_seg_index, l_seg_tostring, NULL);
-    new_class(L, L_TRACK_MT, track_methods, NULL, l_track_tostring, l_track_close);
-    lua_newtable(L);
-    lua_createtable(L, 0, 1);
-    lua_pushliteral(L, "v");
-    lua_setfield(L, -2, "__mode");
-    lua_setmetatable(L, -2);
-    lua_setfield(L, LUA_REGISTRYINDEX, FORCE_FNS);
+    l_new_class(L, L_SEGMENT_MT, no_methods, l_seg_index, l_seg_tostring, l_seg_gc);
+    l_new_class(L, L_TRACK_MT, track_methods, l_track_index, l_track_tostring, l_track_close);
+    /* the track owns C memory: `local trk <close> = ...` frees it early */
+    luaL_getmetatable(L, L_TRACK_MT);
+    lua_pushcfunction(L, l_track_close);
+    lua_setfield(L, -2, "__close");
+    lua_pop(L, 1);
     luaL_setfuncs(L, funcs, 0);
 }
