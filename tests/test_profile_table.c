@@ -357,7 +357,9 @@ static void test_s1002_files(void **state)
 /* Found by tests/fuzz/fuzz_profile_io: a SIMPACK header type too large
  * for an int (undefined behaviour in the conversion) is no type at all,
  * and points 1e-300 apart give a slope of about 1e300/1e-300 = inf,
- * which evaluation reports as non-finite instead of returning it. */
+ * which evaluation reports as non-finite instead of returning it.  Found
+ * by fuzz_lua_api: flange.profile.load("/dev/full") read zeros until the
+ * memory ran out. */
 static void test_fuzz_findings(void **state)
 {
     static const char *prw = "header.begin\ntype = 1e300\nheader.end\n"
@@ -370,6 +372,13 @@ static void test_fuzz_findings(void **state)
     assert_int_equal(read_text(prw, &o, &pd), FL_OK);
     assert_int_equal(pd.simpack_type, -1);
     assert_int_equal(pd.n, 3);
+    profile_data_free(&pd);
+    /* endless devices end at their first NUL instead of filling the memory */
+    assert_int_equal(profile_read("/dev/zero", PROFILE_FILE_AUTO, &o, &pd), FL_EINVAL);
+    assert_non_null(strstr(pd.msg, "not text"));
+    assert_null(pd.u);
+    assert_int_equal(profile_read("/dev/null", PROFILE_FILE_AUTO, &o, &pd), FL_OK);
+    assert_int_equal(pd.n, 0);
     profile_data_free(&pd);
     profile_t *p = table_or_fail(u, g, 3);
     assert_int_equal(profile_table_eval(p, 0.5e-300, &v, &d), FL_ENONFINITE);

@@ -174,8 +174,10 @@ static int l_measure_load(lua_State *L)
     /* move the points into Lua-owned memory so that errors cannot leak them */
     double *u = scratch(L, d.n), *g = scratch(L, d.n);
     size_t n = d.n;
-    memcpy(u, d.u, n * sizeof *u);
-    memcpy(g, d.g, n * sizeof *g);
+    if (n) {   /* an empty file has no arrays at all: no memcpy from NULL */
+        memcpy(u, d.u, n * sizeof *u);
+        memcpy(g, d.g, n * sizeof *g);
+    }
     profile_data_free(&d);
     lua_pushfstring(L, "'%s'", path);
     push_table_profile(L, fn, lua_tostring(L, -1), u, g, n);

@@ -14,6 +14,7 @@
 #include "model/status.h"
 
 #define MAX_FIELDS 256
+#define PROFILE_FILE_MAX (64 << 20)   /* bytes; profiles are far smaller */
 
 void profile_read_defaults(profile_read_opts_t *o)
 {
@@ -62,14 +63,20 @@ static int push_point(profile_data_t *d, double u, double g)
     return FL_OK;
 }
 
-/* Whole stream into a NUL-terminated buffer. */
-static char *slurp(FILE *f, size_t *len)
+/* Whole stream into a NUL-terminated buffer.  Stops early at a NUL byte
+ * (not text: the caller says so) and at PROFILE_FILE_MAX bytes (*toolong),
+ * so that /dev/zero, /dev/full or an endless pipe cannot eat the memory. */
+static char *slurp(FILE *f, size_t *len, int *toolong)
 {
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
+    *toolong = 0;
     while (buf) {
-        n += fread(buf + n, 1, cap - 1 - n, f);
+        size_t got = fread(buf + n, 1, cap - 1 - n, f);
+        if (memchr(buf + n, '\0', got)) { n += got; break; }
+        n += got;
         if (n < cap - 1) break;
+        if (cap >= PROFILE_FILE_MAX) { *toolong = 1; break; }
         char *nb = realloc(buf, 2 * cap);
         if (!nb) { free(buf); return NULL; }
         buf = nb;
@@ -353,7 +360,7 @@ int profile_read_stream(FILE *f, int format, const profile_read_opts_t *o,
     profile_read_opts_t def;
     size_t len, k = 0;
     char *buf;
-    int st;
+    int st, toolong;
 
     memset(d, 0, sizeof *d);
     d->simpack_type = -1;
@@ -365,11 +372,16 @@ int profile_read_stream(FILE *f, int format, const profile_read_opts_t *o,
         o->ucol > MAX_FIELDS || o->gcol > MAX_FIELDS)
         return fail(d, FL_EINVAL, 0, "invalid options (scale must be non-zero, columns 1 to %d)",
                     MAX_FIELDS);
-    buf = slurp(f, &len);
+    buf = slurp(f, &len, &toolong);
     if (!buf) return fail(d, FL_ENOMEM, 0, "out of memory reading the file");
     if (ferror(f)) {
         free(buf);
         return fail(d, FL_EIO, 0, "%s", strerror(errno));
+    }
+    if (toolong) {
+        free(buf);
+        return fail(d, FL_EINVAL, 0, "the file is larger than %d MiB: not a profile",
+                    PROFILE_FILE_MAX >> 20);
     }
     if (memchr(buf, '\0', len)) {
         free(buf);

@@ -1,0 +1,213 @@
+/* libFuzzer harness for the Lua API: each input runs in a fresh lua_State
+ * with the flange module, decoded by fuzz_lua_api.lua (next to this file)
+ * into a sequence of flange calls with valid, random and hostile
+ * arguments.
+ *
+ * It cannot hang or run away:
+ *   - Lua code has an instruction budget (a count hook raises an error once
+ *     it is spent; a callback that loops is stopped the same way);
+ *   - C loops (simulate's steps) are stopped by the flag Ctrl-C sets,
+ *     l_interrupted, raised by a CPU-time timer after FUZZ_CPU_MS;
+ *   - Lua's memory is capped by the allocator (an error, not a crash).
+ * Files are written only under a private temporary directory (also
+ * flange.config.outdir) or to /dev/null and /dev/full; gnuplot is never
+ * started (GNUPLOT names a program that does not exist).
+ *
+ * Environment: FLANGE_FUZZ_DRIVER (the driver's path, default next to
+ * this source), FLANGE_FUZZ_MESSAGES (a file that collects errors that do
+ * not name the function called). */
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/time.h>
+#include <unistd.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include <lualib.h>
+
+#include "lua/l_common.h"
+
+int luaopen_flange(lua_State *L);
+
+#define FUZZ_CPU_MS      300             /* then simulate & co. are interrupted */
+#define FUZZ_HOOK_EVERY  1000            /* instructions per count hook */
+#define FUZZ_HOOK_MAX    2000            /* hooks: a budget of 2e6 instructions */
+#define FUZZ_LUA_MEM     (64u << 20)     /* bytes Lua may hold */
+
+static char *driver;                     /* the driver's source */
+static size_t driver_len;
+static char tmpdir[64];
+static lua_State *current;
+static long hooks;
+static size_t lua_mem;
+
+static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+    (void)ud;
+    if (!ptr) osize = 0;
+    if (nsize == 0) {
+        free(ptr);
+        lua_mem -= osize;
+        return NULL;
+    }
+    if (nsize > osize && lua_mem + (nsize - osize) > FUZZ_LUA_MEM) return NULL;
+    void *q = realloc(ptr, nsize);
+    if (q) lua_mem += nsize - osize;
+    return q;
+}
+
+static void budget_hook(lua_State *L, lua_Debug *ar)
+{
+    (void)ar;
+    if (++hooks > FUZZ_HOOK_MAX) luaL_error(L, "fuzz: instruction budget spent");
+}
+
+static void stop_hook(lua_State *L, lua_Debug *ar)
+{
+    (void)ar;
+    lua_sethook(L, NULL, 0, 0);
+    luaL_error(L, "interrupted!");
+}
+
+/* What the shell's SIGINT handler does: the flag for C loops, a hook for Lua. */
+static void on_cpu_timer(int sig)
+{
+    (void)sig;
+    l_interrupted = 1;
+    if (current)
+        lua_sethook(current, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+}
+
+static void arm_timer(int ms)
+{
+    struct itimerval it;
+    memset(&it, 0, sizeof it);
+    it.it_value.tv_sec = ms / 1000;
+    it.it_value.tv_usec = (ms % 1000) * 1000;
+    setitimer(ITIMER_VIRTUAL, &it, NULL);
+}
+
+static char *read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf;
+    long n;
+    if (!f) return NULL;
+    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0 ||
+        !(buf = malloc((size_t)n + 1))) {
+        fclose(f);
+        return NULL;
+    }
+    *len = fread(buf, 1, (size_t)n, f);
+    fclose(f);
+    buf[*len] = '\0';
+    return buf;
+}
+
+static void write_text(const char *name, const char *text)
+{
+    char path[128];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    if ((f = fopen(path, "w"))) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    const char *path = getenv("FLANGE_FUZZ_DRIVER");
+    char def[512];
+    struct sigaction sa;
+    (void)argc; (void)argv;
+    if (!path) {
+        size_t n = strlen(__FILE__);
+        snprintf(def, sizeof def, "%.*s.lua", (int)(n - 2), __FILE__);
+        path = def;
+    }
+    if (!(driver = read_file(path, &driver_len))) {
+        fprintf(stderr, "fuzz_lua_api: cannot read the driver %s (set FLANGE_FUZZ_DRIVER)\n", path);
+        exit(1);
+    }
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/flange-fuzz-XXXXXX");
+    if (!mkdtemp(tmpdir)) {
+        perror("fuzz_lua_api: mkdtemp");
+        exit(1);
+    }
+    write_text("good.csv", "u,g\n-1,0.1\n0,0\n1,0.05\n2,0.2\n");
+    write_text("p.prw", "point.begin\n-1 0.1\n0 0\n1 0.05\n2 0.2\npoint.end\n");
+    {
+        char ro[96];
+        snprintf(ro, sizeof ro, "%s/ro", tmpdir);
+        mkdir(ro, 0555);
+    }
+    setenv("GNUPLOT", "/nonexistent/gnuplot-for-fuzzing", 1);
+    unsetenv("FLANGE_TERMINAL");
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_cpu_timer;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGVTALRM, &sa, NULL);
+    return 0;
+}
+
+static int run(lua_State *L)
+{
+    const uint8_t *data = lua_touserdata(L, 1);
+    size_t size = (size_t)lua_tointeger(L, 2);
+    const char *msgs = getenv("FLANGE_FUZZ_MESSAGES");
+    luaL_openlibs(L);
+    luaL_requiref(L, "flange", luaopen_flange, 1);
+    /* flange.config as the shell makes it: no terminal, output in tmpdir */
+    lua_newtable(L);
+    lua_pushstring(L, tmpdir);
+    lua_setfield(L, -2, "outdir");
+    lua_setfield(L, -2, "config");
+    lua_pop(L, 1);
+    if (luaL_loadbuffer(L, driver, driver_len, "@fuzz_lua_api.lua") != LUA_OK)
+        return lua_error(L);
+    lua_pushstring(L, tmpdir);
+    if (msgs) lua_pushstring(L, msgs); else lua_pushnil(L);
+    lua_call(L, 2, 1);
+    lua_pushlstring(L, (const char *)data, size);
+    lua_call(L, 1, 0);
+    return 0;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    lua_State *L;
+    int st;
+    lua_mem = 0;
+    hooks = 0;
+    l_interrupted = 0;
+    if (!(L = lua_newstate(limited_alloc, NULL))) return 0;
+    current = L;
+    lua_sethook(L, budget_hook, LUA_MASKCOUNT, FUZZ_HOOK_EVERY);
+    arm_timer(FUZZ_CPU_MS);
+    lua_pushcfunction(L, run);
+    lua_pushlightuserdata(L, (void *)data);
+    lua_pushinteger(L, (lua_Integer)size);
+    st = lua_pcall(L, 2, 0, 0);
+    arm_timer(0);
+    if (st != LUA_OK) {
+        const char *m = lua_tostring(L, -1);
+        /* the driver's own checks fail with "fuzz: ..." (not the budget) */
+        if (m && strncmp(m, "fuzz: ", 6) == 0 && !strstr(m, "budget")) {
+            fprintf(stderr, "%s\n", m);
+            abort();
+        }
+        /* the driver itself must load and run: a syntax error is fatal */
+        if (m && strstr(m, "fuzz_lua_api.lua") && strstr(m, "syntax")) {
+            fprintf(stderr, "%s\n", m);
+            abort();
+        }
+    }
+    current = NULL;
+    lua_close(L);
+    l_interrupted = 0;
+    return 0;
+}
