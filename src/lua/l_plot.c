@@ -489,6 +489,7 @@ static int l_plot_result(lua_State *L)
     const char *xname, *with;
     int opts, names, plot, ncol, cols;
 
+    l_result_check(L, 1, fn);
     if (lua_type(L, 2) == LUA_TSTRING) {
         /* res:plot("y1") is short for res:plot{"y1"} */
         lua_createtable(L, 1, 0);

@@ -91,6 +91,29 @@ static int l_result_gc(lua_State *L)
     return 0;
 }
 
+/* Positional arguments of the methods, with messages that name the
+ * method and the argument (luaL_check* would say "bad argument #2 to '?'"
+ * when the method is called through a local). */
+static const char *arg_string(lua_State *L, int idx, const char *fn, const char *name,
+                              const char *what)
+{
+    if (lua_type(L, idx) != LUA_TSTRING)
+        luaL_error(L, "%s: argument '%s' must be %s, got %s", fn, name, what,
+                   l_typename(L, idx));
+    return lua_tostring(L, idx);
+}
+
+static lua_Integer arg_integer(lua_State *L, int idx, const char *fn, const char *name)
+{
+    int isint;
+    lua_Integer i = lua_tointegerx(L, idx, &isint);
+    if (!isint || lua_type(L, idx) != LUA_TNUMBER)
+        luaL_error(L, "%s: argument '%s' must be an integer, got %s", fn, name,
+                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx)
+                                                   : l_typename(L, idx));
+    return i;
+}
+
 static const char *key_name(const result_t *r)
 {
     return r->names[0];
@@ -187,7 +210,7 @@ static void push_row(lua_State *L, const result_t *r, size_t i)
 static int l_result_row(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:row");
-    lua_Integer i = luaL_checkinteger(L, 2);
+    lua_Integer i = arg_integer(L, 2, "Result:row", "i");
     if (i < 1 || (lua_Unsigned)i > r->nrows)
         return luaL_error(L, "Result:row: row %I out of range 1..%I", i,
                           (lua_Integer)r->nrows);
@@ -218,7 +241,7 @@ static int l_result_last(lua_State *L)
 static int l_result_at(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:at");
-    double s = luaL_checknumber(L, 2), lo, hi, t;
+    double s = l_arg_number(L, 2, "Result:at", "s", L_REQUIRED, 0), lo, hi, t;
     const double *k;
     size_t a, b;
     int order;
@@ -264,7 +287,7 @@ static int l_result_at(lua_State *L)
 static int extreme(lua_State *L, int want_max, const char *fn)
 {
     result_t *r = l_result_check(L, 1, fn);
-    long j = check_column(L, r, fn, luaL_checkstring(L, 2));
+    long j = check_column(L, r, fn, arg_string(L, 2, fn, "name", "a column name"));
     const result_stat_t *st = &result_stats(r)[j];
     double v = want_max ? st->max : st->min;
     if (isnan(v)) {
@@ -283,13 +306,15 @@ static int l_result_min(lua_State *L) { return extreme(L, 0, "Result:min"); }
 static int l_result_write(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:write");
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = arg_string(L, 2, "Result:write", "path", "a file name");
     const char **names = NULL;
     size_t n = 0;
     char err[1024];
     int st;
     if (!lua_isnoneornil(L, 3)) {
-        luaL_checktype(L, 3, LUA_TTABLE);
+        if (lua_type(L, 3) != LUA_TTABLE)
+            return luaL_error(L, "Result:write: argument 'columns' must be a list of "
+                              "column names, got %s", l_typename(L, 3));
         n = (size_t)lua_rawlen(L, 3);
         if (n == 0)
             return luaL_error(L, "Result:write: the list of columns is empty");

@@ -16,6 +16,8 @@
  * Environment: FLANGE_FUZZ_DRIVER (the driver's path, default next to
  * this source), FLANGE_FUZZ_MESSAGES (a file that collects errors that do
  * not name the function called). */
+#define _XOPEN_SOURCE 700
+#include <ftw.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -118,6 +120,18 @@ static void write_text(const char *name, const char *text)
     }
 }
 
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb; (void)flag; (void)ftw;
+    remove(path);
+    return 0;
+}
+
+static void remove_tmpdir(void)
+{
+    if (tmpdir[0]) nftw(tmpdir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     const char *path = getenv("FLANGE_FUZZ_DRIVER");
@@ -145,7 +159,12 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
         snprintf(ro, sizeof ro, "%s/ro", tmpdir);
         mkdir(ro, 0555);
     }
-    setenv("GNUPLOT", "/nonexistent/gnuplot-for-fuzzing", 1);
+    {
+        char gp[96];
+        snprintf(gp, sizeof gp, "%s/no-such-dir/gnuplot", tmpdir);
+        setenv("GNUPLOT", gp, 1);
+    }
+    atexit(remove_tmpdir);
     unsetenv("FLANGE_TERMINAL");
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_cpu_timer;

@@ -59,11 +59,12 @@ local FIELDS = { "r", "l", "W", "profile", "creep", "delta0", "psi_max", "P",
   "with", "title", "xlabel", "ylabel", "xrange", "yrange", "logx", "logy",
   "grid", "size", "key", "output", "terminal", "script", "y1", "psi1", "y2",
   "psi2", "kr", "Kr", "radiu", "lenght", "" }
--- every path a call may write to is under tmpdir, or a device
+-- every path a call may write to is under tmpdir, or a device (the fuzzer
+-- runs as root in CI: an absolute path elsewhere would be created)
 local PATHS = { tmpdir .. "/p.csv", tmpdir .. "/missing/dir/p.csv",
   tmpdir .. "/p.tsv", tmpdir, "/dev/null", "/dev/full", tmpdir .. "/ro/p.csv",
-  tmpdir .. "/f.png", tmpdir .. "/f.gp", tmpdir .. "/good.csv", "/nonexistent",
-  tmpdir .. "/p.prw" }
+  tmpdir .. "/f.png", tmpdir .. "/f.gp", tmpdir .. "/good.csv",
+  tmpdir .. "/nonexistent", tmpdir .. "/p.prw", "/dev/zero" }
 
 local ncalls = 0
 local one_call   -- forward
@@ -289,7 +290,10 @@ local function note(fname, err)
                         "flange.creep.lua", "P(s)", "boom" } do
     if err:find(ok, 1, true) then return end
   end
-  if not err:find(fname, 1, true) then
+  -- a method shared by two classes may name the other, or the Vehicle
+  local method = fname:match("^%u%a*(:[%w_]+)$")
+  if not err:find(fname, 1, true) and
+     not (method and err:find("%u%a*" .. method .. ":")) then
     local f = io.open(msgfile, "a")
     if f then
       f:write(fname, "\t", (err:gsub("\n.*", "")), "\n")
