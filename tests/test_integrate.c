@@ -405,6 +405,16 @@ static void bad_options(void **state)
     assert_int_equal(integ_run(decay, NULL, 1, x, &o, NULL, NULL, NULL), FL_EINVAL);
     o = opts(INTEG_RK4, 0, 1, 0.1);
     assert_int_equal(integ_run(decay, NULL, 0, x, &o, NULL, NULL, NULL), FL_EINVAL);
+    /* a step or output spacing that cannot advance s (from + h == from)
+     * looped forever, adding rows (found by fuzz_lua_api) */
+    o = opts(INTEG_RK4, 1e6, 1e6 + 1, 1e-300);
+    assert_int_equal(integ_run(decay, NULL, 1, x, &o, NULL, NULL, NULL), FL_EINVAL);
+    o = opts(INTEG_RKF45, 0, 1, 1e-300);
+    assert_int_equal(integ_run(decay, NULL, 1, x, &o, NULL, NULL, NULL), FL_EINVAL);
+    o = opts(INTEG_RK4, 1e6, 1e6 + 1, 0.1);
+    o.every = 1e-300;
+    assert_int_equal(integ_run(decay, NULL, 1, x, &o, NULL, NULL, NULL), FL_EINVAL);
+    o = opts(INTEG_RK4, 0, 1, 0.1);
     x[0] = NAN;
     assert_int_equal(integ_run(decay, NULL, 1, x, &o, NULL, NULL, NULL), FL_ENONFINITE);
 }

@@ -448,6 +448,9 @@ static void push_label(lua_State *L, int names, int count)
 /* res:columns(), pushed: the result's column names in order. */
 static int push_columns(lua_State *L, const char *fn)
 {
+    /* a real result must still hold its rows (not closed); stand-ins with
+     * the same interface are welcome */
+    if (luaL_testudata(L, 1, L_RESULT_MT)) l_result_check(L, 1, fn);
     if ((lua_type(L, 1) != LUA_TUSERDATA && lua_type(L, 1) != LUA_TTABLE) ||
         lua_getfield(L, 1, "columns") != LUA_TFUNCTION)
         luaL_error(L, "%s: call it as res:plot{...} on a result, got %s for res",
@@ -489,7 +492,6 @@ static int l_plot_result(lua_State *L)
     const char *xname, *with;
     int opts, names, plot, ncol, cols;
 
-    l_result_check(L, 1, fn);
     if (lua_type(L, 2) == LUA_TSTRING) {
         /* res:plot("y1") is short for res:plot{"y1"} */
         lua_createtable(L, 1, 0);

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "lua/l_common.h"
 #include "model/status.h"
@@ -163,11 +164,13 @@ static int push_column(lua_State *L, int self, const result_t *r, long j)
 
 static int l_result_index(lua_State *L)
 {
-    result_t *r = l_result_check(L, 1, "flange.Result");
+    result_t *r;
     const char *k;
     long j;
+    /* methods first: on a closed result each says so under its own name */
     if (l_push_method(L, 1, 2))
         return 1;
+    r = l_result_check(L, 1, "flange.Result");
     if (lua_type(L, 2) != LUA_TSTRING)
         return luaL_error(L, "flange.Result: index with a column name, got %s "
                           "(rows are res:row(i))", luaL_typename(L, 2));
@@ -659,6 +662,48 @@ static void set_label(result_t *r, const integ_opts_t *o)
     result_set_label(r, buf);
 }
 
+/* A step or an output spacing below the resolution of s would never
+ * advance it (from + k*every == from): the run would loop, piling up rows,
+ * until the memory ran out.  1e-12 of the largest |s| is far finer than any
+ * study needs and well above the rounding of s. */
+static void check_spacing(lua_State *L, const integ_opts_t *o)
+{
+    double span = fmax(fmax(fabs(o->from), fabs(o->to)), o->to - o->from);
+    double least = 1e-12 * span;
+    const char *field = NULL;
+    double v = 0;
+    char msg[256];
+    if (o->step < least) field = "step", v = o->step;
+    else if (o->every > 0 && o->every < least) field = "every", v = o->every;
+    if (!field) return;
+    snprintf(msg, sizeof msg, "field '%s' (%g) is too small for s from %.10g to %.10g: "
+             "it must be at least %g (1e-12 of the largest |s|), or s would not advance",
+             field, v, o->from, o->to, least);
+    luaL_error(L, FN ": %s", msg);
+}
+
+/* Rows kept in memory must fit: more than half the machine's memory is an
+ * error now rather than the system killing the process later.  (Only
+ * when the count is known: fixed steps, or every > 0.) */
+static void check_memory(lua_State *L, const integ_opts_t *o, size_t ncols)
+{
+    double spacing = o->every > 0 ? o->every : o->method == INTEG_RK4 ? o->step : 0;
+    double rows, bytes, limit = 4.0 * (1 << 30);
+    long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+    if (!(spacing > 0)) return;
+    if (pages > 0 && psize > 0) limit = 0.5 * (double)pages * (double)psize;
+    rows = (o->to - o->from) / spacing + 2;
+    bytes = rows * (double)ncols * sizeof(double);
+    if (bytes > limit) {
+        char msg[256];
+        snprintf(msg, sizeof msg, "%.3g output rows of %d columns would take %.3g GB of "
+                 "memory, more than half of this machine's %.3g GB: give a larger "
+                 "'every' or stream the rows to a file with write =",
+                 rows, (int)ncols, bytes / 1e9, 2 * limit / 1e9);
+        luaL_error(L, FN ": %s", msg);
+    }
+}
+
 static int l_simulate(lua_State *L)
 {
     static const char *const fields[] = {
@@ -708,6 +753,8 @@ static int l_simulate(lua_State *L)
         return l_field_error(L, FN, "write", "a file name", -1);
     }
 
+    check_spacing(L, &o);
+
     /* the run's state lives in a userdata: freed by the GC on any error */
     c = lua_newuserdatauv(L, sizeof *c, 0);         /* index 4 */
     memset(c, 0, sizeof *c);
@@ -720,6 +767,7 @@ static int l_simulate(lua_State *L)
     if (c->dim > 4 || c->nch + 1 > sizeof c->row / sizeof c->row[0])
         return luaL_error(L, FN ": internal error: too many channels");
     read_init(L, 3, &c->v, trk, o.from, x);
+    if (!wpath) check_memory(L, &o, c->nch + 1);
 
     /* the result: s, then the vehicle's channels */
     names = lua_newuserdatauv(L, (c->nch + 1) * sizeof *names, 0);

@@ -107,6 +107,13 @@ static int validate(size_t dim, const double *x, const integ_opts_t *o)
         return FL_EINVAL;
     if (!(o->step > 0) || !isfinite(o->step) || !isfinite(o->every))
         return FL_EINVAL;
+    /* a fixed step or output spacing that cannot advance s loops forever */
+    {
+        double least = 64 * DBL_EPSILON * fmax(fabs(o->from), fabs(o->to));
+        if (o->step <= least ||
+            (o->every > 0 && o->every <= least))
+            return FL_EINVAL;
+    }
     if (integ_method_adaptive(o->method) &&
         (!(o->rtol >= 0) || !(o->atol >= 0) || !(o->rtol + o->atol > 0) ||
          !isfinite(o->rtol) || !isfinite(o->atol)))
