@@ -28,6 +28,12 @@ int outfile_temp(const char *path, char *tmp)
         return FL_EIO;
     }
     if (is_special(path)) return FL_OK;
+    /* a read-only file stays: the rename would replace it (even as root,
+     * who passes access(), so the mode bits are asked too) */
+    if (stat(path, &st) == 0 && (access(path, W_OK) != 0 || !(st.st_mode & 0222))) {
+        errno = EACCES;
+        return FL_EIO;
+    }
     strcat(tmp, ".XXXXXX");
     fd = mkstemp(tmp);
     if (fd < 0) return FL_EIO;

@@ -7,7 +7,7 @@
 
 /* Create an empty file "<path>.XXXXXX" (mkstemp) and put its name in tmp
  * (room for strlen(path) + 8).  FL_OK, or FL_EIO with errno set (EISDIR
- * for a directory).  An existing path that is not a regular file (a
+ * for a directory, EACCES for an existing file without write permission).  An existing path that is not a regular file (a
  * device such as /dev/full, a FIFO) is written in place: tmp is path
  * itself, and commit and discard leave it alone. */
 int outfile_temp(const char *path, char *tmp);

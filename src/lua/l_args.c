@@ -51,6 +51,8 @@ void l_check_fields(lua_State *L, int t, const char *fn,
             int ok = 0;
             for (const char *const *a = allowed; a && *a; a++)
                 if (strcmp(*a, k) == 0) { ok = 1; break; }
+            if (!ok && !(allowed && *allowed))
+                luaL_error(L, "%s: unknown field '%s' (it takes no named fields)", fn, k);
             if (!ok) {
                 luaL_Buffer b;
                 luaL_buffinit(L, &b);
@@ -100,6 +102,22 @@ double l_get_number(lua_State *L, int t, const char *fn, const char *field,
         ((flags & L_NONZERO) && x == 0) ||
         ((flags & L_INTEGER) && x != floor(x)))
         l_field_error(L, fn, field, number_kind(flags), -1);
+    lua_pop(L, 1);
+    return x;
+}
+
+double l_get_number_in(lua_State *L, int t, const char *fn, const char *field,
+                       double lo, double hi, const char *expected, double def)
+{
+    double x;
+    int ty = lua_getfield(L, t, field);
+    if (ty == LUA_TNIL) {
+        lua_pop(L, 1);
+        return def;
+    }
+    x = lua_tonumber(L, -1);
+    if (ty != LUA_TNUMBER || !(x >= lo && x <= hi))
+        l_field_error(L, fn, field, expected, -1);
     lua_pop(L, 1);
     return x;
 }

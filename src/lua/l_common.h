@@ -108,6 +108,10 @@ void l_check_fields(lua_State *L, int t, const char *fn,
 /* A finite number field; def when absent and not L_REQUIRED. */
 double l_get_number(lua_State *L, int t, const char *fn, const char *field,
                     int flags, double def);
+/* A number field in [lo, hi] (nextafter gives an open end), or def when
+ * absent; otherwise "fn: field 'f' must be <expected>, got ...". */
+double l_get_number_in(lua_State *L, int t, const char *fn, const char *field,
+                       double lo, double hi, const char *expected, double def);
 /* A string field or def. */
 const char *l_get_string(lua_State *L, int t, const char *fn,
                          const char *field, const char *def);

@@ -56,11 +56,8 @@ static void get_coefficients(lua_State *L, const char *fn, creep_t *law)
 
 static void get_eps(lua_State *L, const char *fn, creep_t *law)
 {
-    law->eps = l_get_number(L, 1, fn, "eps", L_POSITIVE, CREEP_EPS_DEFAULT);
-    if (!(law->eps < 1)) {
-        lua_getfield(L, 1, "eps");
-        l_field_error(L, fn, "eps", "a positive number below 1", -1);
-    }
+    law->eps = l_get_number_in(L, 1, fn, "eps", nextafter(0, 1), nextafter(1, 0),
+                               "a positive number below 1", CREEP_EPS_DEFAULT);
 }
 
 static int l_creep_linear(lua_State *L)

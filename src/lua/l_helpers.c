@@ -65,7 +65,9 @@ double l_arg_number(lua_State *L, int idx, const char *fn, const char *name,
     if (lua_type(L, idx) != LUA_TNUMBER || !isfinite(x) ||
         ((flags & L_POSITIVE) && !(x > 0)) || ((flags & L_NONNEG) && !(x >= 0)))
         luaL_error(L, "%s: argument '%s' must be %s, got %s", fn, name, kind,
-                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx) : l_typename(L, idx));
+                   lua_type(L, idx) != LUA_TNUMBER ? l_typename(L, idx) :
+                   isnan(x) ? "nan" : isinf(x) ? (x > 0 ? "inf" : "-inf") :
+                   lua_tostring(L, idx));
     return x;
 }
 

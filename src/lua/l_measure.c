@@ -318,11 +318,8 @@ static int l_measure_kalker(lua_State *L)
     double r = l_get_number(L, 1, fn, "r", L_REQUIRED | L_POSITIVE, 0);
     double rp = get_radius(L, 1, fn, "r_profile");
     double rr = l_get_number(L, 1, fn, "r_rail", L_REQUIRED | L_POSITIVE, 0);
-    double nu = l_get_number(L, 1, fn, "nu", L_NONNEG, 0.3);
-    if (nu > 0.5) {
-        lua_getfield(L, 1, "nu");
-        l_field_error(L, fn, "nu", "a number from 0 to 0.5 (Kalker's table)", -1);
-    }
+    double nu = l_get_number_in(L, 1, fn, "nu", 0, 0.5,
+                                "a number from 0 to 0.5 (Kalker's table)", 0.3);
     double E = l_get_number(L, 1, fn, "E", L_POSITIVE, 0);
     double G = l_get_number(L, 1, fn, "G", L_POSITIVE, 0);
     if ((E > 0) == (G > 0))

@@ -78,8 +78,9 @@ static int l_profile_poly(lua_State *L)
         lua_rawgeti(L, 1, k);
         if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
             return luaL_error(L, "%s: coefficient %d (c%d) must be a finite number, got %s",
-                              fn, (int)k, (int)k - 1, lua_type(L, -1) == LUA_TNUMBER ?
-                              lua_tostring(L, -1) : l_typename(L, -1));
+                              fn, (int)k, (int)k - 1, lua_type(L, -1) != LUA_TNUMBER ?
+                              l_typename(L, -1) : isnan(lua_tonumber(L, -1)) ? "nan" :
+                              lua_tonumber(L, -1) > 0 ? "inf" : "-inf");
         c[k - 1] = lua_tonumber(L, -1);
         lua_pop(L, 1);
     }
@@ -153,9 +154,11 @@ static int eval_method(lua_State *L, int slope, const char *fn)
         lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
         lua_createtable(L, (int)n, 0);
         for (lua_Integer k = 1; k <= n; k++) {
-            if (lua_rawgeti(L, 2, k) != LUA_TNUMBER)
-                return luaL_error(L, "%s: u[%d] must be a number, got %s", fn,
-                                  (int)k, l_typename(L, -1));
+            if (lua_rawgeti(L, 2, k) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+                return luaL_error(L, "%s: u[%d] must be a finite number, got %s", fn,
+                                  (int)k, lua_type(L, -1) == LUA_TNUMBER ?
+                                  (isnan(lua_tonumber(L, -1)) ? "nan" : "an infinite number") :
+                                  l_typename(L, -1));
             lua_pushnumber(L, eval_one(L, p, lua_tonumber(L, -1), slope, fn));
             lua_rawseti(L, -3, k);
             lua_pop(L, 1);
@@ -165,7 +168,7 @@ static int eval_method(lua_State *L, int slope, const char *fn)
     if (lua_type(L, 2) != LUA_TNUMBER)
         return luaL_error(L, "%s: argument 'u' must be a number or a table of "
                           "numbers, got %s", fn, l_typename(L, 2));
-    lua_pushnumber(L, eval_one(L, p, lua_tonumber(L, 2), slope, fn));
+    lua_pushnumber(L, eval_one(L, p, l_arg_number(L, 2, fn, "u", L_REQUIRED, 0), slope, fn));
     return 1;
 }
 

@@ -767,6 +767,14 @@ static int l_simulate(lua_State *L)
     if (c->dim > 4 || c->nch + 1 > sizeof c->row / sizeof c->row[0])
         return luaL_error(L, FN ": internal error: too many channels");
     read_init(L, 3, &c->v, trk, o.from, x);
+    /* a start beyond the yaw guard would fail at once, blamed on RK4 */
+    for (int i = 0; i < c->v.naxles; i++)
+        if (fabs(x[2 * i + 1]) > c->v.psi_max) {
+            fmt_num(sbuf, sizeof sbuf, o.from);
+            return luaL_error(L, FN ": at s = %s: field 'init' starts beyond the small-angle "
+                              "limit: |psi%d| = %f > psi_max = %f (give psi_max = to raise it)",
+                              sbuf, i + 1, fabs(x[2 * i + 1]), c->v.psi_max);
+        }
     if (!wpath) check_memory(L, &o, c->nch + 1);
 
     /* the result: s, then the vehicle's channels */
@@ -819,10 +827,15 @@ static int l_simulate(lua_State *L)
         if (st == FL_EIO)
             why = lua_pushfstring(L, "cannot write '%s': %s", wpath ? wpath : "?",
                                   strerror(box->r->stream_errno));
-        else if (st == FL_ESTEP)
-            why = lua_pushfstring(L, "%s (step %f below hmin; the problem may be "
-                                  "stiff: try method = \"bsimp\" or \"msbdf\")",
-                                  fl_strerror(st), rep.h);
+        else if (st == FL_ESTEP) {
+            double hmin = o.hmin > 0 ? o.hmin : INTEG_HMIN_REL * fmax(1.0, o.to - o.from);
+            char buf[320];
+            snprintf(buf, sizeof buf, "%s: the step %.3g is below hmin = %.3g, so the "
+                     "tolerance rtol = %.3g, atol = %.3g cannot be met here (loosen it, "
+                     "or, if the problem is stiff, try method = \"bsimp\" or \"msbdf\")",
+                     fl_strerror(st), rep.h, hmin, o.rtol, o.atol);
+            why = lua_pushstring(L, buf);
+        }
         else if (st == FL_ECALLBACK)
             why = lua_pushfstring(L, "%s: %s", fl_strerror(st), callback_message(trk));
         else {

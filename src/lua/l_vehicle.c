@@ -41,12 +41,8 @@ static l_wheelset_t *check_wheelset(lua_State *L, int idx, const char *fn, const
 
 static double get_psi_max(lua_State *L, const char *fn)
 {
-    double p = l_get_number(L, 1, fn, "psi_max", L_POSITIVE, VEHICLE_PSI_MAX_DEFAULT);
-    if (!(p < 1)) {
-        lua_getfield(L, 1, "psi_max");
-        l_field_error(L, fn, "psi_max", "a positive angle below 1 rad", -1);
-    }
-    return p;
+    return l_get_number_in(L, 1, fn, "psi_max", nextafter(0, 1), nextafter(1, 0),
+                           "a positive angle below 1 rad", VEHICLE_PSI_MAX_DEFAULT);
 }
 
 /* ---- constructors ---- */

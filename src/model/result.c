@@ -230,6 +230,12 @@ static FILE *open_out(const char *path, char **tmp, int *direct)
         *direct = 1;
         return fopen(path, "w");
     }
+    /* a read-only file stays: the rename would replace it (even as root,
+     * who passes access(), so the mode bits are asked too) */
+    if (stat(path, &sb) == 0 && (access(path, W_OK) != 0 || !(sb.st_mode & 0222))) {
+        errno = EACCES;
+        return NULL;
+    }
     if (!(slash ? slash[1] : path[0])) {
         errno = EISDIR;
         return NULL;

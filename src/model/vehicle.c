@@ -21,6 +21,11 @@ static int axle_solve(const vehicle_t *v, int i, double kLd, int warm,
     ax->Qpsi = (ax->geom.Mg - v->kR * ax->e) / ws->l;
     st = wheelset_solve_creep(ws, &ax->geom, ax->Qy, ax->Qpsi,
                               warm ? &ax->creep : NULL, &ax->creep);
+    /* a warm guess far from this state's scale (a previous step's creepages
+     * of 1e-153 for one of 1e-77, say) can stall Newton where the linear
+     * start does not: try that before giving up */
+    if (st == FL_ENOCONV && warm)
+        st = wheelset_solve_creep(ws, &ax->geom, ax->Qy, ax->Qpsi, NULL, &ax->creep);
     if (st != FL_OK) return st;
     ax->dy = ax->psi + ax->creep.vy;
     ax->dpsi = ax->kappa + ax->creep.c / ws->l;
