@@ -1,5 +1,6 @@
 /* Whole-or-nothing output files and directory creation. */
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,31 +11,83 @@
 #include "outfile.h"
 
 /* An existing path that is not a regular file (/dev/null, /dev/full, a
- * FIFO, /dev/stdout) is written in place: a temporary renamed over it
- * would replace the device, and as root that succeeds. */
+ * FIFO, /dev/stdout) must not get a temporary renamed over it: that would
+ * replace the device (and as root it succeeds). */
 static int is_special(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0 && !S_ISREG(st.st_mode);
 }
 
+/* Write len bytes to an open descriptor, all or an error. */
+static int write_all(int fd, const char *data, size_t len)
+{
+    while (len > 0) {
+        ssize_t n = write(fd, data, len);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return -1;
+        }
+        data += n;
+        len -= (size_t)n;
+    }
+    return 0;
+}
+
+/* Copy the file tmp into the device or pipe at path, checking every
+ * write (gnuplot itself says nothing when /dev/full refuses its PNG). */
+static int copy_to_special(const char *tmp, const char *path)
+{
+    char buf[1 << 16];
+    int in = open(tmp, O_RDONLY), out, e = 0;
+    ssize_t n;
+    if (in < 0) return -1;
+    out = open(path, O_WRONLY | O_TRUNC);
+    if (out < 0) {
+        e = errno;
+        close(in);
+        errno = e;
+        return -1;
+    }
+    while ((n = read(in, buf, sizeof buf)) != 0) {
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            e = errno;
+            break;
+        }
+        if (write_all(out, buf, (size_t)n) != 0) {
+            e = errno;
+            break;
+        }
+    }
+    close(in);
+    if (close(out) != 0 && !e) e = errno;
+    errno = e;
+    return e ? -1 : 0;
+}
+
 int outfile_temp(const char *path, char *tmp)
 {
     struct stat st;
     int fd;
-    strcpy(tmp, path);
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        errno = EISDIR;
-        return FL_EIO;
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            errno = EISDIR;
+            return FL_EIO;
+        }
+        /* a read-only file stays: the rename would replace it (even as
+         * root, who passes access(), so the mode bits are asked too) */
+        if (S_ISREG(st.st_mode) && (access(path, W_OK) != 0 || !(st.st_mode & 0222))) {
+            errno = EACCES;
+            return FL_EIO;
+        }
     }
-    if (is_special(path)) return FL_OK;
-    /* a read-only file stays: the rename would replace it (even as root,
-     * who passes access(), so the mode bits are asked too) */
-    if (stat(path, &st) == 0 && (access(path, W_OK) != 0 || !(st.st_mode & 0222))) {
-        errno = EACCES;
-        return FL_EIO;
+    if (is_special(path)) {
+        strcpy(tmp, "/tmp/flange-out-XXXXXX");
+    } else {
+        strcpy(tmp, path);
+        strcat(tmp, ".XXXXXX");
     }
-    strcat(tmp, ".XXXXXX");
     fd = mkstemp(tmp);
     if (fd < 0) return FL_EIO;
     close(fd);
@@ -44,11 +97,17 @@ int outfile_temp(const char *path, char *tmp)
 int outfile_commit(const char *tmp, const char *path)
 {
     mode_t mask;
-    if (strcmp(tmp, path) == 0) return FL_OK;
+    int e;
+    if (is_special(path)) {
+        e = copy_to_special(tmp, path) == 0 ? 0 : errno;
+        unlink(tmp);
+        errno = e;
+        return e ? FL_EIO : FL_OK;
+    }
     mask = umask(0);
     umask(mask);
     if (chmod(tmp, 0666 & ~mask) < 0 || rename(tmp, path) < 0) {
-        int e = errno;
+        e = errno;
         unlink(tmp);
         errno = e;
         return FL_EIO;
@@ -56,24 +115,22 @@ int outfile_commit(const char *tmp, const char *path)
     return FL_OK;
 }
 
-void outfile_discard(const char *tmp, const char *path)
+void outfile_discard(const char *tmp)
 {
     int e = errno;
-    if (strcmp(tmp, path) != 0) unlink(tmp);
+    unlink(tmp);
     errno = e;
 }
 
 int outfile_write(const char *path, const char *data, size_t len)
 {
-    char *tmp = malloc(strlen(path) + 8);
+    char *tmp = malloc(strlen(path) + OUTFILE_TMP_EXTRA);
     FILE *f;
     int e;
     if (!tmp) { errno = ENOMEM; return FL_EIO; }
     if (outfile_temp(path, tmp) != FL_OK) { e = errno; free(tmp); errno = e; return FL_EIO; }
     f = fopen(tmp, "wb");
-    /* fsync only a regular file: a device or pipe may refuse it */
-    if (!f || fwrite(data, 1, len, f) != len || fflush(f) != 0 ||
-        (strcmp(tmp, path) != 0 && fsync(fileno(f)) != 0)) {
+    if (!f || fwrite(data, 1, len, f) != len || fflush(f) != 0 || fsync(fileno(f)) != 0) {
         e = errno;
         if (f) fclose(f);
         goto fail;
@@ -83,7 +140,7 @@ int outfile_write(const char *path, const char *data, size_t len)
     free(tmp);
     return FL_OK;
 fail:
-    outfile_discard(tmp, path);
+    outfile_discard(tmp);
     free(tmp);
     errno = e;
     return FL_EIO;

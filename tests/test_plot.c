@@ -418,11 +418,11 @@ static void test_outfile(void **state)
     snprintf(path, sizeof path, "%s/it's.gp/sub", dir);
     assert_int_equal(outfile_mkdirs(path), FL_EIO);
 
-    /* a device is written in place, never replaced by a renamed temporary
-     * (as root the rename would succeed and /dev/full become a file) */
+    /* a device is written to, never replaced by a renamed temporary (as
+     * root the rename would succeed and /dev/full become a file) */
     {
         struct stat sb;
-        char tmp[32];
+        char tmp[64];
         assert_int_equal(outfile_write("/dev/full", "x", 1), FL_EIO);
         assert_int_equal(errno, ENOSPC);
         assert_int_equal(stat("/dev/full", &sb), 0);
@@ -430,11 +430,31 @@ static void test_outfile(void **state)
         assert_int_equal(outfile_write("/dev/null", "x", 1), FL_OK);
         assert_int_equal(stat("/dev/null", &sb), 0);
         assert_true(S_ISCHR(sb.st_mode));
-        assert_int_equal(outfile_temp("/dev/null", tmp), FL_OK);
-        assert_string_equal(tmp, "/dev/null");
-        outfile_discard(tmp, "/dev/null");            /* must not unlink it */
-        assert_int_equal(stat("/dev/null", &sb), 0);
-        assert_int_equal(outfile_commit(tmp, "/dev/null"), FL_OK);
+        /* a plot's temporary for a device lives in /tmp and is copied */
+        assert_int_equal(outfile_temp("/dev/full", tmp), FL_OK);
+        assert_int_equal(strncmp(tmp, "/tmp/", 5), 0);
+        {
+            FILE *f = fopen(tmp, "w");
+            assert_non_null(f);
+            fputs("PNG", f);
+            fclose(f);
+        }
+        assert_int_equal(outfile_commit(tmp, "/dev/full"), FL_EIO);
+        assert_int_equal(errno, ENOSPC);
+        assert_int_equal(access(tmp, F_OK), -1);       /* removed */
+        assert_int_equal(stat("/dev/full", &sb), 0);
+        assert_true(S_ISCHR(sb.st_mode));
+        /* a read-only file is refused, and left as it was */
+        snprintf(path, sizeof path, "%s/ro.gp", dir);
+        assert_int_equal(outfile_write(path, "old", 3), FL_OK);
+        assert_int_equal(chmod(path, 0444), 0);
+        assert_int_equal(outfile_write(path, "new", 3), FL_EIO);
+        assert_int_equal(errno, EACCES);
+        back = slurp(path, &n);
+        assert_non_null(back);
+        assert_string_equal(back, "old");
+        free(back);
+        unlink(path);
         /* a directory is refused with EISDIR */
         assert_int_equal(outfile_write(dir, "x", 1), FL_EIO);
         assert_int_equal(errno, EISDIR);

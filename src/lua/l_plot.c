@@ -302,7 +302,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
     plot_script(&text, spec, g->output ? tmp : NULL);
     if (text.failed) {
         plot_text_free(&text);
-        if (g->output) outfile_discard(tmp, g->output);
+        if (g->output) outfile_discard(tmp);
         snprintf(msg, msglen, "out of memory");
         return FL_ENOMEM;
     }
@@ -310,7 +310,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
     status = spawn_filter(argv, text.s, text.len, &l_interrupted, &r);
     plot_text_free(&text);
     if (status == FL_OK && g->output &&
-        (stat(tmp, &st) < 0 || (S_ISREG(st.st_mode) && st.st_size == 0))) {
+        (stat(tmp, &st) < 0 || st.st_size == 0)) {
         snprintf(msg, msglen, "gnuplot '%s' wrote nothing to '%s'", prog, g->output);
         status = FL_EIO;
     } else if (status == FL_OK && g->output && outfile_commit(tmp, g->output) != FL_OK) {
@@ -324,7 +324,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
         plot_failure(msg, msglen, prog, &r, g->script);
     }
     if (status != FL_OK) {
-        if (g->output) outfile_discard(tmp, g->output);
+        if (g->output) outfile_discard(tmp);
     } else if (r.errlen) {
         pass_warnings(fn, &r);
     }
@@ -387,7 +387,7 @@ static int run_plot(lua_State *L, int t, const char *fn)
                        st == FL_ENOMEM ? "out of memory" : strerror(errno));
     }
     if (g.draw) {
-        if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + 8, 0);
+        if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + OUTFILE_TMP_EXTRA, 0);
         if (draw(&spec, &g, fn, tmp, msg, sizeof msg) != FL_OK)
             luaL_error(L, "%s: %s", fn, msg);
     }
