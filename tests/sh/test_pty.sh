@@ -8,41 +8,8 @@ if ! command -v tmux >/dev/null 2>&1; then
     echo "tmux is not installed (apt-get install tmux)"; echo "0 passed, 1 failed"; exit 1
 fi
 tmp=$(mktemp -d) || exit 1
-sock=$tmp/tmux.sock
-tm() { tmux -S "$sock" -f /dev/null "$@"; }
+. "$(dirname "$0")/lib_tmux.sh"
 trap 'tm kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
-
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1)); echo "not ok: $*"
-    tm capture-pane -p -t t 2>/dev/null | sed '/^$/d; s/^/  | /' | tail -15
-}
-
-# start NAME ENV...: flange at the prompt in a 100x30 terminal
-start() {
-    tm kill-server >/dev/null 2>&1
-    tm new-session -d -s t -x 100 -y 30 "env -u XDG_STATE_HOME $* '$FLANGE'" || bad "tmux new-session"
-}
-# wait_for DESCRIPTION GREP-PATTERN: poll the screen for up to 5 s
-wait_for() {
-    i=0
-    while [ $i -lt 100 ]; do
-        if tm capture-pane -p -t t 2>/dev/null | grep -q -e "$2"; then ok; return 0; fi
-        sleep 0.05; i=$((i + 1))
-    done
-    bad "$1 (no '$2' on the screen)"; return 1
-}
-# wait_exit DESCRIPTION: the program ended, so the session is gone
-wait_exit() {
-    i=0
-    while [ $i -lt 100 ]; do
-        tm has-session -t t 2>/dev/null || { ok; return 0; }
-        sleep 0.05; i=$((i + 1))
-    done
-    bad "$1 (flange still running)"; return 1
-}
-keys() { tm send-keys -t t "$@"; }
-screen() { tm capture-pane -p -t t; }
 
 version=$("$FLANGE" -e 'io.write(flange.version)')
 hist=$tmp/state/hist

@@ -1,0 +1,84 @@
+#!/bin/sh
+# Faults seen from the command line and at the real prompt (issue 9, items
+# 2 and 5): `flange script | head -1` is quiet; at the prompt, a run that
+# fails mid-way, Ctrl-C during simulate and during a plot each give their
+# message and leave the prompt working; and the session ends with no leak.
+# Under `make check-sanitize` FLANGE is the ASan build, whose reports
+# (leaks included) go to files that must not appear.
+: "${FLANGE:=build/flange}"
+pass=0 fail=0
+if ! command -v tmux >/dev/null 2>&1; then
+    echo "tmux is not installed (apt-get install tmux)"; echo "0 passed, 1 failed"; exit 1
+fi
+tmp=$(mktemp -d) || exit 1
+. "$(dirname "$0")/lib_tmux.sh"
+trap 'tm kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
+
+# ---- a closed pipe: quiet, and the status of a program killed by SIGPIPE
+for chunk in 'for i = 1, 1e5 do print(i) end' \
+             'for i = 1, 1e5 do io.write(i, "\n") end' \
+             'local w = flange.wheelset{r = 18, l = 29.75, W = 15000, profile = flange.profile.conical(0.05), creep = flange.creep.linear{f = 1e6}}
+              local r = flange.simulate(w, flange.track{radius = 3000, length = 2000})
+              for i = 1, #r do print(r:row(i).s, r:row(i).y1) end'; do
+    printf '%s\n' "$chunk" >"$tmp/s.lua"
+    st=$( { "$FLANGE" "$tmp/s.lua" 2>"$tmp/err"; echo $? >"$tmp/st"; } | head -1)
+    [ -n "$st" ] && ok || bad "no first line of output"
+    if [ -s "$tmp/err" ]; then bad "| head -1 wrote to stderr: $(head -3 "$tmp/err")"; else ok; fi
+    code=$(cat "$tmp/st")
+    case $code in
+        0|141) ok ;;
+        *) bad "| head -1: exit status $code" ;;
+    esac
+done
+# the same with -e; an error while the reader is still there is reported
+# (once the reader has gone, flange ends as SIGPIPE would end it, silently)
+"$FLANGE" -e 'for i = 1, 1e5 do print(i) end' 2>"$tmp/err" | head -1 >/dev/null
+[ -s "$tmp/err" ] && bad "-e | head -1 wrote to stderr" || ok
+"$FLANGE" -e 'print(1) error("real error")' 2>"$tmp/err" | cat >/dev/null
+grep -q "real error" "$tmp/err" && ok || bad "an error with a reader on the pipe is lost"
+
+# ---- at the prompt -----------------------------------------------------
+start HOME="$tmp" FLANGE_HISTORY="$tmp/hist" ASAN_OPTIONS="log_path=$tmp/asan:detect_leaks=1"
+wait_for "prompt" "^> *$" 20
+
+keys 'w = flange.wheelset{r = 18, l = 29.75, W = 15000, profile = flange.profile.conical(0.05), creep = flange.creep.linear{f = 1e6}}' Enter
+keys 'bad = flange.wheelset{r = 18, l = 29.75, W = 15000, creep = w.creep, profile = flange.profile.lua(function(u) if u > 0.3 then error("profile broke") end return 0.05 * u, 0.05 end)}' Enter
+keys 'curve = flange.track{radius = 3000, length = 400}' Enter
+keys 'flange.simulate(bad, curve)' Enter
+wait_for "a run failing mid-way gives s" "flange.simulate: at s = [0-9.]*: a user callback failed"
+wait_for "and the cause" "profile broke"
+keys 'print("after the error", #flange.simulate(w, curve, {every = 100}))' Enter
+wait_for "the prompt works after it" "^after the error *5$"
+
+# Ctrl-C during simulate: 1e9 steps would take minutes
+keys 'print("simulating") r = flange.simulate(w, flange.track{radius = 3000, length = 1e9}, {every = 1e6})' Enter
+wait_for "simulate started" "^simulating$" 20
+sleep 0.3
+keys C-c
+wait_for "Ctrl-C stops simulate with s" "flange.simulate: interrupted at s = [0-9]" 20
+keys 'print("after simulate", #flange.simulate(w, curve, {every = 100}))' Enter
+wait_for "the prompt works after it" "^after simulate *5$" 20
+
+# Ctrl-C during a plot: three million points keep gnuplot busy for seconds
+keys 'x = {} for i = 1, 3e6 do x[i] = i end print("plotting") flange.plot{{x = x, y = x}}' Enter
+wait_for "plot started" "^plotting$" 30
+sleep 0.3
+keys C-c
+wait_for "Ctrl-C stops the plot" "flange.plot: interrupted, no plot drawn" 20
+keys 'x = nil print("after plot", 6 * 7)' Enter
+wait_for "the prompt works after it" "^after plot *42$" 20
+
+if [ -n "$(tm capture-pane -p -t t | grep -e '^interrupted!')" ]; then
+    bad "a bare 'interrupted!' replaced a message"
+else ok; fi
+
+keys C-d
+wait_exit "Ctrl-D" 30
+# under AddressSanitizer, any report (a leak after the interrupts, an
+# error) is written to $tmp/asan.<pid>
+if ls "$tmp"/asan.* >/dev/null 2>&1; then
+    bad "AddressSanitizer reported:"; sed 's/^/  | /' "$tmp"/asan.* | head -30
+else ok; fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
