@@ -1,5 +1,430 @@
-/* Placeholder: replaced by the module's own implementation. */
+/* flange.steady, flange.sweep, flange.limit_radius: steady curving on a
+ * constant curve (src/model/steady.c does the work). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "lua/l_common.h"
+#include "model/status.h"
+#include "model/steady.h"
 
-void l_steady_open(lua_State *L) { (void)L; }
+#define SWEEP_BUFFER_MT "flange.SweepBuffer"
 
+/* ---- options --------------------------------------------------------- */
+
+/* A state table {y1 =, psi1 = [, y2 =, psi2 =]}; other keys are ignored,
+ * so a previous steady state serves as init. */
+static void read_state(lua_State *L, int t, const char *fn, const char *field,
+                       const vehicle_t *v, double *x)
+{
+    static const char *const keys[] = { "y1", "psi1", "y2", "psi2" };
+    t = lua_absindex(L, t);
+    if (lua_type(L, t) != LUA_TTABLE)
+        l_field_error(L, fn, field, "a table {y1 =, psi1 =, ...}", t);
+    for (size_t k = 0; k < vehicle_dim(v); k++) {
+        lua_getfield(L, t, keys[k]);
+        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
+            lua_pushfstring(L, "%s.%s", field, keys[k]);
+            l_field_error(L, fn, lua_tostring(L, -1), "a finite number", -2);
+        }
+        x[k] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+}
+
+/* P, tol, sat, linear, init: the options every function here shares. */
+static void read_solve_opts(lua_State *L, int t, const char *fn,
+                            const vehicle_t *v, steady_opts_t *so, double *init)
+{
+    steady_opts_default(so);
+    so->interrupt = &l_interrupted;
+    if (t == 0) return;
+    lua_getfield(L, t, "P");
+    so->has_P = !lua_isnil(L, -1);
+    lua_pop(L, 1);
+    if (so->has_P) so->P = l_get_number(L, t, fn, "P", 0, 0);
+    so->tol = l_get_number(L, t, fn, "tol", L_POSITIVE, 0);
+    so->sat = l_get_number(L, t, fn, "sat", L_POSITIVE, 0);
+    so->linear = l_get_boolean(L, t, fn, "linear", 0);
+    if (lua_getfield(L, t, "init") != LUA_TNIL) {
+        read_state(L, -1, fn, "init", v, init);
+        so->init = init;
+    }
+    lua_pop(L, 1);
+}
+
+static const char *axle_word(const vehicle_t *v)
+{
+    return v->naxles == 1 ? "wheelset" : "truck";
+}
+
+/* ---- results --------------------------------------------------------- */
+
+static void push_steady(lua_State *L, const vehicle_t *v, const steady_t *st,
+                        const double *row)
+{
+    size_t n = vehicle_nchannels(v);
+    lua_createtable(L, 0, (int)n + 3);
+    for (size_t i = 0; i < n; i++) {
+        lua_pushnumber(L, row[i]);
+        lua_setfield(L, -2, vehicle_channel_name(v, i));
+    }
+    lua_pushboolean(L, st->saturated);
+    lua_setfield(L, -2, "saturated");
+    lua_pushnumber(L, st->residual);
+    lua_setfield(L, -2, "residual");
+    lua_pushnumber(L, st->kappa != 0 ? 1 / st->kappa : HUGE_VAL);
+    lua_setfield(L, -2, "R");
+}
+
+/* Why there is no steady state, as a message on the stack. */
+static const char *push_why(lua_State *L, const vehicle_t *v,
+                            const steady_opts_t *so, const steady_t *st)
+{
+    char msg[600];
+    size_t n = 0;
+    double sat = steady_sat_threshold(v, so->sat);
+    int reached = st->kappa_reached == st->kappa_reached;   /* not NaN */
+    double adh = fmax(st->fail_adh, reached ? st->reached_adh : 0);
+#define ADD(...) (n += (size_t)snprintf(msg + n, n < sizeof msg ? sizeof msg - n : 0, __VA_ARGS__))
+    ADD("no steady state at R = %.6g", 1 / st->kappa);
+    if (st->why == STEADY_SINGULAR) {
+        ADD(": the linear equations are singular (zero conicity or creep "
+            "coefficient)");
+    } else {
+        if (adh >= sat)
+            ADD(": the %s cannot steer at the friction limit (adhesion use "
+                "%.4g);", axle_word(v), adh);
+        else
+            ADD(":");
+        if (st->why == STEADY_YAW)
+            ADD(" the yaw %.3g rad exceeds the small-angle limit %.3g rad",
+                st->fail_psi, v->psi_max > 0 ? v->psi_max : VEHICLE_PSI_MAX_DEFAULT);
+        else if (st->why == STEADY_EVAL)
+            ADD(" %s during the search", fl_strerror(st->eval_status));
+        else
+            ADD(" the root finder stalls with residual %.3g (tolerance %.3g)",
+                st->fail_residual, so->tol > 0 ? so->tol : STEADY_TOL_DEFAULT);
+        if (reached && st->kappa_reached != st->kappa && st->kappa_reached != 0)
+            ADD("; continued from larger radii, steady states end near R = %.6g",
+                1 / st->kappa_reached);
+    }
+#undef ADD
+    lua_pushstring(L, msg);
+    return lua_tostring(L, -1);
+}
+
+/* A failure that is not about the physics: raise it. */
+static int raise_status(lua_State *L, const char *fn, int status, double R)
+{
+    char num[32];
+    snprintf(num, sizeof num, "%.6g", R);
+    if (status == FL_EINTR)
+        return luaL_error(L, "%s: interrupted at R = %s", fn, num);
+    if (status == FL_ENOMEM)
+        return luaL_error(L, "%s: out of memory", fn);
+    return luaL_error(L, "%s: %s (at R = %s)", fn, fl_strerror(status), num);
+}
+
+static double *new_row(lua_State *L, const vehicle_t *v)
+{
+    return lua_newuserdatauv(L, (vehicle_nchannels(v) + 1) * sizeof(double), 0);
+}
+
+/* ---- flange.steady ------------------------------------------------------ */
+
+static int l_steady_steady(lua_State *L)
+{
+    static const char *const fields[] = {
+        "radius", "P", "init", "linear", "tol", "sat", NULL
+    };
+    const char *fn = "flange.steady";
+    const vehicle_t *v = l_vehicle_check(L, 1, fn, "vehicle");
+    steady_opts_t so;
+    steady_t st;
+    double init[4], R, *row;
+    int status;
+
+    l_check_table(L, 2, fn, NULL);
+    l_check_fields(L, 2, fn, fields, 0);
+    R = l_get_number(L, 2, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+    read_solve_opts(L, 2, fn, v, &so, init);
+    so.kappa = 1 / R;
+    row = new_row(L, v);
+    l_callback_enter(L);
+    status = steady_solve(v, &so, &st, row);
+    if (status == FL_OK) {
+        push_steady(L, v, &st, row);
+        return 1;
+    }
+    if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
+    lua_pushnil(L);
+    push_why(L, v, &so, &st);
+    return 2;
+}
+
+/* ---- flange.sweep ---------------------------------------------------------- */
+
+/* The result under construction, freed by the GC if an error intervenes. */
+static int sweep_buffer_gc(lua_State *L)
+{
+    result_t **p = luaL_checkudata(L, 1, SWEEP_BUFFER_MT);
+    result_free(*p);
+    *p = NULL;
+    return 0;
+}
+
+static result_t **new_sweep_buffer(lua_State *L)
+{
+    result_t **p = lua_newuserdatauv(L, sizeof *p, 0);
+    *p = NULL;
+    if (luaL_newmetatable(L, SWEEP_BUFFER_MT)) {
+        lua_pushcfunction(L, sweep_buffer_gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_setmetatable(L, -2);
+    return p;
+}
+
+/* Column names: [param,] R, the channels, saturated, found, residual. */
+static result_t *sweep_result(lua_State *L, const char *param, const vehicle_t *v)
+{
+    size_t nch = vehicle_nchannels(v), k = 0;
+    const char **names = lua_newuserdatauv(L, (nch + 5) * sizeof *names, 0);
+    if (param) names[k++] = param;
+    names[k++] = "R";
+    for (size_t i = 0; i < nch; i++) names[k++] = vehicle_channel_name(v, i);
+    names[k++] = "saturated";
+    names[k++] = "found";
+    names[k++] = "residual";
+    result_t *r = result_new(names, k);
+    lua_pop(L, 1);
+    return r;
+}
+
+/* The sweep's one parameter: {name = {values...}}; leaves the list on the
+ * stack and returns its name. */
+static const char *sweep_param(lua_State *L, const char *fn, lua_Integer *count)
+{
+    const char *name = NULL;
+    l_check_table(L, 2, fn, "one parameter and its values, e.g. {radius = {...}}");
+    lua_pushnil(L);
+    while (lua_next(L, 2)) {
+        if (lua_type(L, -2) != LUA_TSTRING || name)
+            luaL_error(L, "%s: the second argument must hold exactly one "
+                       "parameter name and its list of values", fn);
+        name = lua_tostring(L, -2);
+        lua_pop(L, 1);
+    }
+    if (!name)
+        luaL_error(L, "%s: the second argument names no parameter "
+                   "(e.g. {radius = {...}})", fn);
+    lua_getfield(L, 2, name);
+    if (lua_type(L, -1) != LUA_TTABLE || lua_rawlen(L, -1) == 0)
+        l_field_error(L, fn, name, "a non-empty list of numbers", -1);
+    *count = (lua_Integer)lua_rawlen(L, -1);
+    for (lua_Integer k = 1; k <= *count; k++) {
+        lua_rawgeti(L, -1, k);
+        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
+            lua_pushfstring(L, "%s[%d]", name, (int)k);
+            l_field_error(L, fn, lua_tostring(L, -1), "a finite number", -2);
+        }
+        lua_pop(L, 1);
+    }
+    return name;
+}
+
+/* The vehicle for the k-th value: the function's result or the vehicle. */
+static const vehicle_t *sweep_vehicle(lua_State *L, const char *fn, int builder,
+                                      double value)
+{
+    if (!builder) {
+        lua_pushvalue(L, 1);
+        return l_vehicle_check(L, -1, fn, "vehicle");
+    }
+    lua_pushvalue(L, 1);
+    lua_pushnumber(L, value);
+    lua_call(L, 1, 1);
+    return l_vehicle_check(L, -1, fn, "(the function's result)");
+}
+
+static int l_steady_sweep(lua_State *L)
+{
+    static const char *const fields[] = {
+        "radius", "P", "init", "linear", "tol", "sat", "stop", NULL
+    };
+    enum { FNARG = 1, PARAM, OPTS, LIST, BUF, VEH1, ROW, OUT, MSG };
+    const char *fn = "flange.sweep";
+    int builder = lua_isfunction(L, FNARG), stop = 0, opts = 0, by_radius;
+    const vehicle_t *v, *v1;
+    const char *param;
+    lua_Integer count;
+    double fixed_R = NAN, init[4], prev_x[4], prev_kappa = NAN, *row, *out;
+    int have_prev = 0;
+    steady_opts_t so;
+    steady_t st;
+    result_t **buf;
+
+    if (!builder) l_vehicle_check(L, FNARG, fn, "vehicle");
+    lua_settop(L, OPTS);
+    param = sweep_param(L, fn, &count);            /* LIST */
+    if (!lua_isnil(L, OPTS)) {
+        l_check_table(L, OPTS, fn, NULL);
+        l_check_fields(L, OPTS, fn, fields, 0);
+        opts = OPTS;
+        stop = l_get_boolean(L, OPTS, fn, "stop", 0);
+    }
+    by_radius = strcmp(param, "radius") == 0;
+    if (!builder && !by_radius)
+        return luaL_error(L, "%s: a vehicle can only be swept over radius; "
+                          "to sweep '%s', pass a function that builds the "
+                          "vehicle for each value", fn, param);
+    if (by_radius) {
+        if (opts && lua_getfield(L, OPTS, "radius") != LUA_TNIL)
+            return luaL_error(L, "%s: the radius is the swept parameter; "
+                              "remove field 'radius' from the options", fn);
+        if (opts) lua_pop(L, 1);
+    } else {
+        if (!opts) l_field_error(L, fn, "radius", "a non-zero finite number", OPTS);
+        fixed_R = l_get_number(L, OPTS, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+    }
+
+    buf = new_sweep_buffer(L);                     /* BUF */
+    lua_rawgeti(L, LIST, 1);
+    v1 = sweep_vehicle(L, fn, builder, lua_tonumber(L, -1));
+    lua_remove(L, -2);                             /* VEH1 */
+    read_solve_opts(L, opts, fn, v1, &so, init);
+    *buf = sweep_result(L, by_radius ? NULL : param, v1);
+    if (!*buf) return luaL_error(L, "%s: out of memory", fn);
+    row = new_row(L, v1);                          /* ROW */
+    out = lua_newuserdatauv(L, ((*buf)->ncols + 1) * sizeof *out, 0);  /* OUT */
+    lua_pushnil(L);                                /* MSG: the first failure */
+
+    for (lua_Integer k = 1; k <= count; k++) {
+        double value, R;
+        size_t j = 0, nch = vehicle_nchannels(v1);
+        int status;
+        lua_rawgeti(L, LIST, k);
+        value = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+        R = by_radius ? value : fixed_R;
+        if (R == 0) {
+            lua_pushfstring(L, "%s[%d]", param, (int)k);
+            return luaL_error(L, "%s: field '%s' must be a non-zero radius, got 0",
+                              fn, lua_tostring(L, -1));
+        }
+        v = k == 1 ? v1 : sweep_vehicle(L, fn, builder, value);
+        if (v->naxles != v1->naxles)
+            return luaL_error(L, "%s: the function returned a %s for %s = %f "
+                              "but a %s for the first value", fn, axle_word(v),
+                              param, value, axle_word(v1));
+        so.kappa = 1 / R;
+        if (have_prev) {
+            /* continuation: from the neighbour's state (and, along the
+             * radii, from the neighbour's curve) */
+            so.init = prev_x;
+            so.init_kappa = by_radius ? prev_kappa : NAN;
+        }
+        l_callback_enter(L);
+        status = steady_solve(v, &so, &st, row);
+        if (!by_radius) out[j++] = value;
+        out[j++] = R;
+        if (status == FL_OK) {
+            memcpy(out + j, row, nch * sizeof *row);
+            j += nch;
+            out[j++] = st.saturated;
+            out[j++] = 1;
+            out[j++] = st.residual;
+            memcpy(prev_x, st.x, sizeof prev_x);
+            prev_kappa = st.kappa;
+            have_prev = 1;
+        } else if (status == FL_ENOSTEADY) {
+            if (lua_isnil(L, MSG)) {
+                const char *why = push_why(L, v, &so, &st);
+                if (!by_radius) {
+                    lua_pushfstring(L, "%s = %f: %s", param, value, why);
+                    lua_remove(L, -2);
+                }
+                lua_replace(L, MSG);
+            }
+            if (stop) break;
+            for (size_t i = 0; i < nch + 1; i++) out[j++] = NAN;  /* and saturated */
+            out[j++] = 0;              /* found */
+            out[j++] = NAN;            /* residual */
+        } else {
+            return raise_status(L, fn, status, R);
+        }
+        if (result_append(*buf, out) != FL_OK)
+            return luaL_error(L, "%s: out of memory", fn);
+        lua_settop(L, MSG);
+    }
+    lua_settop(L, MSG);
+    result_t *r = *buf;
+    *buf = NULL;
+    l_result_push(L, r);
+    lua_pushvalue(L, MSG);
+    return 2;
+}
+
+/* ---- flange.limit_radius --------------------------------------------------- */
+
+static int l_steady_limit_radius(lua_State *L)
+{
+    static const char *const fields[] = {
+        "from", "to", "rtol", "P", "tol", "sat", NULL
+    };
+    const char *fn = "flange.limit_radius";
+    const vehicle_t *v = l_vehicle_check(L, 1, fn, "vehicle");
+    steady_limit_opts_t lo;
+    steady_t st;
+    double R, init[4], *row, l = v->ws[0]->l;
+    int opts = 0, why, status;
+
+    memset(&lo, 0, sizeof lo);
+    if (!lua_isnoneornil(L, 2)) {
+        l_check_table(L, 2, fn, NULL);
+        l_check_fields(L, 2, fn, fields, 0);
+        opts = 2;
+    }
+    read_solve_opts(L, opts, fn, v, &lo.solve, init);
+    lo.from = opts ? l_get_number(L, opts, fn, "from", L_POSITIVE, 20 * l) : 20 * l;
+    lo.to = opts ? l_get_number(L, opts, fn, "to", L_POSITIVE, 1e5 * l) : 1e5 * l;
+    lo.rtol = opts ? l_get_number(L, opts, fn, "rtol", L_POSITIVE, 1e-4) : 1e-4;
+    if (!(lo.to > lo.from))
+        return luaL_error(L, "%s: field 'to' (%f) must be larger than 'from' (%f)",
+                          fn, lo.to, lo.from);
+    row = new_row(L, v);
+    l_callback_enter(L);
+    status = steady_limit_radius(v, &lo, &R, &st, row, &why);
+    if (status == FL_OK) {
+        lua_pushnumber(L, R);
+        push_steady(L, v, &st, row);
+        return 2;
+    }
+    if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
+    lua_pushnil(L);
+    if (why == 2) {
+        lua_pushfstring(L, "%s: steady without saturation down to from = %f; "
+                        "the limit is smaller (lower 'from')", fn, lo.from);
+    } else if (st.why == STEADY_FOUND) {
+        lua_pushfstring(L, "%s: a wheel saturates even at to = %f (adhesion "
+                        "use %f); the limit is larger (raise 'to')", fn, lo.to,
+                        st.adh_max);
+    } else {
+        push_why(L, v, &lo.solve, &st);
+        lua_pushfstring(L, "%s: even at to = %f: %s", fn, lo.to, lua_tostring(L, -1));
+    }
+    return 2;
+}
+
+void l_steady_open(lua_State *L)
+{
+    static const luaL_Reg fns[] = {
+        { "steady", l_steady_steady },
+        { "sweep", l_steady_sweep },
+        { "limit_radius", l_steady_limit_radius },
+        { NULL, NULL }
+    };
+    luaL_setfuncs(L, fns, 0);
+}

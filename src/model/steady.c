@@ -1,0 +1,716 @@
+/* Steady curving: roots of the quasi-static rates on a constant curve
+ * (MODEL.md sec. 7), the linear theory solved directly, and the limiting
+ * radius.  See steady.h for the definitions of residual and saturation. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_multiroots.h>
+
+#include "model/status.h"
+#include "model/steady.h"
+
+#define NMAX 4
+#define PENALTY 1e6          /* residual reported for a state the model rejects */
+#define MAXIT_DIRECT 100     /* root-finder iterations of one solve */
+#define FD_REL 1e-7          /* forward-difference step, relative */
+#define PATH_MIN_STEP 1e-4   /* smallest continuation step in ln(kappa) */
+#define PATH_Y_SMALL 1e-3    /* start of a path: linear |y| <= this * l */
+#define PATH_U_SMALL 0.05    /* ... and linear creep force <= this * mu N */
+
+void steady_opts_default(steady_opts_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->init_kappa = NAN;
+}
+
+/* ---- evaluation -------------------------------------------------------- */
+
+/* What one root-finding problem needs: the vehicle with the frame force
+ * fixed and the yaw guard lifted (the search may pass through large yaw;
+ * the guard is applied to the answer), the curve, and a warm state. */
+typedef struct ctx {
+    vehicle_t vs;            /* search copy: psi_max = HUGE_VAL */
+    vehicle_t vg;            /* the vehicle as given, with the frame force */
+    track_t *trk;
+    double kappa;
+    size_t n;
+    vehicle_state_t st;      /* warm start for the creepage solves */
+    int hard;                /* a status that must stop everything */
+    int jac_failed;          /* the last Jacobian could not be formed */
+    volatile sig_atomic_t *interrupt;
+    int iters;
+} ctx_t;
+
+static int is_domain_error(int status)
+{
+    return status == FL_EOFFPROFILE || status == FL_ENOCONV ||
+           status == FL_ELIFT || status == FL_EYAW || status == FL_ENONFINITE;
+}
+
+static double axle_l(const vehicle_t *v, size_t i) { return v->ws[i]->l; }
+
+/* Rates scaled to creepages: (y_i', l_i*psi_i'). */
+static int rates(ctx_t *c, const vehicle_t *v, const double *x, double *f,
+                 vehicle_state_t *st)
+{
+    int status = vehicle_evaluate(v, c->trk, 0.0, x, st);
+    if (status != FL_OK) {
+        st->warm = 0;
+        return status;
+    }
+    st->warm = 1;
+    for (size_t i = 0; i < c->n / 2; i++) {
+        f[2 * i] = st->ax[i].dy;
+        f[2 * i + 1] = axle_l(v, i) * st->ax[i].dpsi;
+        if (!isfinite(f[2 * i]) || !isfinite(f[2 * i + 1]))
+            return FL_ENONFINITE;
+    }
+    return FL_OK;
+}
+
+static double resid_norm(const double *f, size_t n)
+{
+    double m = 0;
+    for (size_t k = 0; k < n; k++)
+        if (fabs(f[k]) > m || isnan(f[k])) m = isnan(f[k]) ? HUGE_VAL : fabs(f[k]);
+    return m;
+}
+
+static int gsl_f(const gsl_vector *x, void *p, gsl_vector *f)
+{
+    ctx_t *c = p;
+    double fx[NMAX];
+    int status = rates(c, &c->vs, x->data, fx, &c->st);
+    if (status != FL_OK) {
+        if (!is_domain_error(status)) {
+            c->hard = status;
+            return GSL_EBADFUNC;
+        }
+        /* the hybrid method halves its trust region on a residual this
+         * large and, after two such failures, rebuilds the Jacobian */
+        for (size_t k = 0; k < c->n; k++) fx[k] = PENALTY;
+    }
+    for (size_t k = 0; k < c->n; k++) gsl_vector_set(f, k, fx[k]);
+    return GSL_SUCCESS;
+}
+
+/* Forward differences (backward where the forward point is rejected). */
+static int jacobian(ctx_t *c, const double *x, const double *f0, gsl_matrix *J)
+{
+    double xp[NMAX], fp[NMAX];
+    memcpy(xp, x, c->n * sizeof *x);
+    for (size_t j = 0; j < c->n; j++) {
+        double typ = (j % 2 == 0) ? 1e-2 * axle_l(&c->vs, j / 2) : 1e-2;
+        double h = FD_REL * fmax(fabs(x[j]), typ), step = 0;
+        int status = FL_OK;
+        for (int side = 0; side < 2; side++) {
+            xp[j] = x[j] + (side ? -h : h);
+            step = xp[j] - x[j];         /* the step actually taken */
+            status = rates(c, &c->vs, xp, fp, &c->st);
+            if (status == FL_OK || !is_domain_error(status)) break;
+        }
+        xp[j] = x[j];
+        if (status != FL_OK) {
+            c->jac_failed = 1;
+            if (!is_domain_error(status)) c->hard = status;
+            return GSL_EBADFUNC;
+        }
+        for (size_t k = 0; k < c->n; k++)
+            gsl_matrix_set(J, k, j, (fp[k] - f0[k]) / step);
+    }
+    return GSL_SUCCESS;
+}
+
+static int gsl_fdf(const gsl_vector *x, void *p, gsl_vector *f, gsl_matrix *J)
+{
+    ctx_t *c = p;
+    int status = gsl_f(x, p, f);
+    if (status != GSL_SUCCESS) return status;
+    if (f->data[0] == PENALTY) {
+        c->jac_failed = 1;
+        return GSL_EBADFUNC;
+    }
+    return jacobian(c, x->data, f->data, J);
+}
+
+static int gsl_df(const gsl_vector *x, void *p, gsl_matrix *J)
+{
+    ctx_t *c = p;
+    double f0[NMAX];
+    int status = rates(c, &c->vs, x->data, f0, &c->st);
+    if (status != FL_OK) {
+        c->jac_failed = 1;
+        if (!is_domain_error(status)) c->hard = status;
+        return GSL_EBADFUNC;
+    }
+    return jacobian(c, x->data, f0, J);
+}
+
+/* ---- adhesion ------------------------------------------------------------ */
+
+static int law_exact(const creep_t *law)
+{
+    return law->kind == CREEP_COOPERRIDER;
+}
+
+double steady_sat_threshold(const vehicle_t *v, double sat)
+{
+    if (sat > 0) return sat;
+    for (int i = 0; i < v->naxles; i++)
+        if (creep_saturates(v->ws[i]->creep) && !law_exact(v->ws[i]->creep))
+            return STEADY_SAT_ASYMPT;
+    return STEADY_SAT_EXACT;
+}
+
+double steady_adh_max(const vehicle_t *v, const vehicle_state_t *st)
+{
+    double m = 0;
+    for (int i = 0; i < v->naxles; i++) {
+        const creep_t *law = v->ws[i]->creep;
+        if (!creep_saturates(law) || !(law->mu > 0)) continue;
+        double a1 = st->ax[i].creep.F1 / (law->mu * st->ax[i].geom.N1);
+        double a2 = st->ax[i].creep.F2 / (law->mu * st->ax[i].geom.N2);
+        m = fmax(m, fmax(a1, a2));
+    }
+    return m;
+}
+
+static double psi_limit(const vehicle_t *v)
+{
+    return v->psi_max > 0 ? v->psi_max : VEHICLE_PSI_MAX_DEFAULT;
+}
+
+static double psi_absmax(const double *x, size_t n)
+{
+    double m = 0;
+    for (size_t i = 1; i < n; i += 2) m = fmax(m, fabs(x[i]));
+    return m;
+}
+
+/* ---- one root-finding problem ------------------------------------------ */
+
+/* What became of one solve. */
+typedef struct attempt {
+    int why;                 /* enum steady_why */
+    int eval_status;
+    double x[NMAX];
+    double residual, psi, adh;
+} attempt_t;
+
+static int set_curve(ctx_t *c, double kappa, double P)
+{
+    track_free(c->trk);
+    c->trk = track_constant(kappa, 1.0);
+    if (!c->trk) return FL_ENOMEM;
+    c->kappa = kappa;
+    c->vs.P = c->vg.P = P;
+    return FL_OK;
+}
+
+/* Solve at the current curve from x0.  Returns FL_OK (a = the accepted
+ * state), FL_ENOSTEADY (a says why) or a hard status. */
+static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
+                      double tol, attempt_t *a)
+{
+    double f0[NMAX];
+    gsl_vector_const_view xv = gsl_vector_const_view_array(x0, c->n);
+    gsl_multiroot_function_fdf fn = { gsl_f, gsl_df, gsl_fdf, c->n, c };
+    int status;
+
+    memset(a, 0, sizeof *a);
+    memcpy(a->x, x0, c->n * sizeof *x0);
+    c->st.warm = 0;
+    /* the hybrid method's set-up ignores a failing evaluation: check first */
+    status = rates(c, &c->vs, x0, f0, &c->st);
+    if (status != FL_OK) {
+        if (!is_domain_error(status)) return status;
+        a->why = STEADY_EVAL;
+        a->eval_status = status;
+        a->residual = HUGE_VAL;
+        a->psi = psi_absmax(x0, c->n);
+        return FL_ENOSTEADY;
+    }
+    double res = resid_norm(f0, c->n);
+    if (res > 1e-3 * tol) {
+        c->hard = FL_OK;
+        c->jac_failed = 0;
+        /* (its status ignores the evaluation's: jac_failed tells) */
+        status = gsl_multiroot_fdfsolver_set(s, &fn, &xv.vector);
+        if (c->hard) return c->hard;
+        if (status != GSL_SUCCESS || c->jac_failed) {
+            a->why = STEADY_NOCONV;
+            a->residual = res;
+            a->psi = psi_absmax(x0, c->n);
+            return FL_ENOSTEADY;
+        }
+        for (int it = 0; it < MAXIT_DIRECT; it++) {
+            if (c->interrupt && *c->interrupt) return FL_EINTR;
+            status = gsl_multiroot_fdfsolver_iterate(s);
+            c->iters++;
+            if (c->hard) return c->hard;
+            res = resid_norm(s->f->data, c->n);
+            if (status != GSL_SUCCESS || res <= 1e-3 * tol) break;
+        }
+        memcpy(a->x, s->x->data, c->n * sizeof *x0);
+    }
+    /* the answer, evaluated with the vehicle's own guards */
+    status = rates(c, &c->vg, a->x, f0, &c->st);
+    a->psi = psi_absmax(a->x, c->n);
+    if (status != FL_OK) {
+        if (!is_domain_error(status)) return status;
+        a->why = STEADY_EVAL;
+        a->eval_status = status;
+        a->residual = HUGE_VAL;
+        return FL_ENOSTEADY;
+    }
+    a->residual = resid_norm(f0, c->n);
+    a->adh = steady_adh_max(&c->vg, &c->st);
+    if (!(a->residual <= tol)) {
+        a->why = STEADY_NOCONV;
+        return FL_ENOSTEADY;
+    }
+    if (a->psi > psi_limit(&c->vg)) {
+        a->why = STEADY_YAW;
+        return FL_ENOSTEADY;
+    }
+    return FL_OK;
+}
+
+/* ---- continuation in curvature --------------------------------------- */
+
+/* The path from (kA, PA) with steady state xA to (kB, PB): in ln(kappa)
+ * when both curvatures have one sign, else linear in kappa.  The step at
+ * most doubles the curvature, halves on failure and ends the path below
+ * PATH_MIN_STEP.  Returns FL_OK with xB, FL_ENOSTEADY with out's fail_*
+ * fields, or a hard status. */
+static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol,
+                double kA, double PA, const double *xA,
+                double kB, double PB, double *xB, steady_t *out)
+{
+    int logmode = kA != 0 && kB != 0 && (kA > 0) == (kB > 0);
+    double L = logmode ? log(kB / kA) : 0;
+    double dmax = 0.25, dmin = PATH_MIN_STEP;
+    double x[NMAX], xprev[NMAX], xpred[NMAX];
+    double tau = 0, tauprev = 0, dtau;
+    int have_prev = 0;
+    attempt_t a;
+
+    if (logmode) {
+        dmax = fabs(L) > log(2.0) ? log(2.0) / fabs(L) : 1;
+        dmin = fmin(0.5, PATH_MIN_STEP / fmax(fabs(L), DBL_MIN));
+    }
+    memcpy(x, xA, c->n * sizeof *x);
+    out->kappa_reached = kA;
+    dtau = dmax;
+    while (tau < 1) {
+        double tn = fmin(1, tau + dtau);
+        double kn = logmode ? kA * exp(tn * L) : kA + tn * (kB - kA);
+        double Pn = PA + tn * (PB - PA);
+        double kc = logmode ? kA * exp(tau * L) : kA + tau * (kB - kA);
+        int status, tries;
+
+        if (tn == 1) kn = kB;
+        if (have_prev) {
+            for (size_t k = 0; k < c->n; k++)
+                xpred[k] = x[k] + (x[k] - xprev[k]) * (tn - tau) / (tau - tauprev);
+        } else {
+            /* in the linear range the state grows with the curvature */
+            double g = (logmode && PA == PB) ? kn / kc : 1;
+            for (size_t k = 0; k < c->n; k++) xpred[k] = x[k] * g;
+        }
+        status = set_curve(c, kn, Pn);
+        if (status != FL_OK) return status;
+        out->nsteps++;
+        status = solve_once(c, s, xpred, tol, &a);
+        for (tries = 0; status == FL_ENOSTEADY && tries < 1; tries++)
+            status = solve_once(c, s, x, tol, &a);   /* without the predictor */
+        if (status == FL_OK) {
+            memcpy(xprev, x, c->n * sizeof *x);
+            memcpy(x, a.x, c->n * sizeof *x);
+            tauprev = tau;
+            tau = tn;
+            have_prev = 1;
+            out->kappa_reached = kn;
+            out->reached_adh = a.adh;
+            dtau = fmin(2 * dtau, dmax);
+            continue;
+        }
+        if (status != FL_ENOSTEADY) return status;
+        out->why = a.why;
+        out->eval_status = a.eval_status;
+        out->fail_kappa = kn;
+        out->fail_psi = a.psi;
+        out->fail_adh = a.adh;
+        out->fail_residual = a.residual;
+        dtau /= 2;
+        if (dtau < dmin) return FL_ENOSTEADY;
+    }
+    memcpy(xB, x, c->n * sizeof *x);
+    return FL_OK;
+}
+
+/* ---- the linear theory ------------------------------------------------- */
+
+/* Per-axle constants of the linear substitute: conicity g'(delta0) and
+ * the creep law's initial slope. */
+typedef struct lin_axle { double r, l, W, alpha, fx, fy; } lin_axle_t;
+
+static int lin_axle(const wheelset_t *ws, lin_axle_t *la)
+{
+    double g, dg, h = NAN, dh;
+    int status = profile_eval(ws->profile, ws->delta0, &g, &dg);
+    if (status != FL_OK) return status;
+    la->r = ws->r;
+    la->l = ws->l;
+    la->W = ws->W;
+    la->alpha = dg;
+    status = creep_sat(ws->creep, 0.0, ws->W * sqrt(1 + dg * dg), &h, &dh);
+    if (status != FL_OK) return status;
+    if (!isfinite(h) || !(h > 0)) return FL_EINVAL;
+    la->fx = ws->creep->fx * h;
+    la->fy = ws->creep->fy * h;
+    if (!(la->fx > 0) || !(la->fy > 0)) return FL_EINVAL;
+    return FL_OK;
+}
+
+/* The linearised rates (MODEL.md secs. 4, 5 with linear creep and conical
+ * profiles), scaled as the residual: affine in x. */
+static void lin_rates(const vehicle_t *v, const lin_axle_t *la, double kappa,
+                      double P, const double *x, double *f)
+{
+    /* suspension forces kL*d_i and couples kR*e_i; a free wheelset carries
+     * P itself, a truck's frame shares it (P/2 each when kL -> 0) */
+    double kLd[2] = { -P, 0 }, kRe[2] = { 0, 0 };
+    if (v->naxles == 2) {
+        double a = v->a, kL = v->kL, kR = v->kR, D = kR + a * a * kL;
+        double th = a * kappa, ym = 0.5 * (x[0] + x[2]);
+        double psi3 = D > 0 ? (kR * (x[1] + x[3]) + kL * a * (x[0] - x[2])) / (2 * D)
+                            : 0.5 * (x[1] + x[3]);
+        kLd[0] = kL * (x[0] - ym - a * psi3) - 0.5 * P;
+        kLd[1] = kL * (x[2] - ym + a * psi3) - 0.5 * P;
+        kRe[0] = kR * (x[1] - psi3 - th);
+        kRe[1] = kR * (x[3] - psi3 + th);
+    }
+    for (int i = 0; i < v->naxles; i++) {
+        const lin_axle_t *q = &la[i];
+        double y = x[2 * i], psi = x[2 * i + 1];
+        double Fg = 4 * q->W * q->alpha * y / q->l;
+        double Qy = -(Fg + kLd[i]);
+        double Qpsi = -kRe[i] / q->l;                 /* Mg = 0 */
+        double vy = Qy / (2 * q->fy);
+        double cc = Qpsi / (2 * q->fx) - q->alpha * y / q->r;
+        f[2 * i] = psi + vy;
+        f[2 * i + 1] = q->l * kappa + cc;            /* l * psi' */
+    }
+}
+
+int steady_linear(const vehicle_t *v, double kappa, double P, double *x)
+{
+    lin_axle_t la[2] = { { 0 } };
+    size_t n = vehicle_dim(v);
+    double A[NMAX * NMAX], b[NMAX], z[NMAX] = { 0 }, fz[NMAX];
+    size_t pdata[NMAX];
+    gsl_permutation perm = { n, pdata };
+    int sign, status;
+
+    if (n != 2 && n != 4) return FL_EINVAL;
+    for (int i = 0; i < v->naxles; i++)
+        if ((status = lin_axle(v->ws[i], &la[i])) != FL_OK) return status;
+    /* exact for an affine map: b = f(0), column j = f(e_j) - f(0) */
+    lin_rates(v, la, kappa, P, z, b);
+    for (size_t j = 0; j < n; j++) {
+        z[j] = 1;
+        lin_rates(v, la, kappa, P, z, fz);
+        z[j] = 0;
+        for (size_t k = 0; k < n; k++) A[k * n + j] = fz[k] - b[k];
+    }
+    gsl_matrix_view Am = gsl_matrix_view_array(A, n, n);
+    gsl_vector_view bv = gsl_vector_view_array(b, n);
+    gsl_vector_view xv = gsl_vector_view_array(x, n);
+    if (gsl_linalg_LU_decomp(&Am.matrix, &perm, &sign) != GSL_SUCCESS)
+        return FL_ENOSTEADY;
+    /* a pivot this small relative to the matrix means a singular system */
+    double amax = 0, pmin = HUGE_VAL;
+    for (size_t k = 0; k < n * n; k++) amax = fmax(amax, fabs(A[k]));
+    for (size_t k = 0; k < n; k++) pmin = fmin(pmin, fabs(A[k * n + k]));
+    if (!(pmin > 1e-13 * amax)) return FL_ENOSTEADY;
+    gsl_vector_scale(&bv.vector, -1.0);
+    if (gsl_linalg_LU_solve(&Am.matrix, &perm, &bv.vector, &xv.vector) != GSL_SUCCESS)
+        return FL_ENOSTEADY;
+    for (size_t k = 0; k < n; k++)
+        if (!isfinite(x[k])) return FL_ENOSTEADY;
+    return FL_OK;
+}
+
+/* The substitute vehicle of the linear theory: its own conical profiles
+ * and linear laws, owned here. */
+typedef struct linsub {
+    vehicle_t v;
+    wheelset_t ws[2];
+    profile_t *prof[2];
+    creep_t *law[2];
+} linsub_t;
+
+static void linsub_free(linsub_t *s)
+{
+    for (int i = 0; i < 2; i++) {
+        profile_free(s->prof[i]);
+        creep_free(s->law[i]);
+        s->prof[i] = NULL;
+        s->law[i] = NULL;
+    }
+}
+
+static int linsub_init(linsub_t *s, const vehicle_t *v)
+{
+    memset(s, 0, sizeof *s);
+    s->v = *v;
+    for (int i = 0; i < v->naxles; i++) {
+        lin_axle_t la;
+        int status = lin_axle(v->ws[i], &la);
+        if (status != FL_OK) { linsub_free(s); return status; }
+        s->prof[i] = profile_conical(la.alpha);
+        s->law[i] = creep_new(CREEP_LINEAR);
+        if (!s->prof[i] || !s->law[i]) { linsub_free(s); return FL_ENOMEM; }
+        s->law[i]->fx = la.fx;
+        s->law[i]->fy = la.fy;
+        s->ws[i] = *v->ws[i];
+        s->ws[i].delta0 = 0;
+        s->ws[i].profile = s->prof[i];
+        s->ws[i].creep = s->law[i];
+        s->v.ws[i] = &s->ws[i];
+    }
+    return FL_OK;
+}
+
+/* ---- the public solve ---------------------------------------------------- */
+
+static void fill(ctx_t *c, const double *x, steady_t *out, double *row, double sat)
+{
+    double f[NMAX];
+    memcpy(out->x, x, c->n * sizeof *x);
+    c->st.warm = 0;
+    rates(c, &c->vg, x, f, &out->st);   /* checked by the caller's solve */
+    out->residual = resid_norm(f, c->n);
+    out->adh_max = steady_adh_max(&c->vg, &out->st);
+    out->saturated = out->adh_max >= steady_sat_threshold(&c->vg, sat);
+    out->why = STEADY_FOUND;
+    if (row) vehicle_channels_fill(&c->vg, &out->st, row);
+}
+
+static int ctx_init(ctx_t *c, const vehicle_t *v, const steady_opts_t *o)
+{
+    memset(c, 0, sizeof *c);
+    c->vg = *v;
+    c->vs = *v;
+    c->vs.psi_max = HUGE_VAL;
+    c->n = vehicle_dim(v);
+    c->interrupt = o->interrupt;
+    if (c->n != 2 && c->n != 4) return FL_EINVAL;
+    return set_curve(c, o->kappa, o->has_P ? o->P : v->P);
+}
+
+static int solve_linear_mode(const vehicle_t *v, const steady_opts_t *o,
+                             steady_t *out, double *row)
+{
+    linsub_t sub;
+    ctx_t c;
+    double x[NMAX];
+    double P = o->has_P ? o->P : v->P;
+    int status = steady_linear(v, o->kappa, P, x);
+    if (status == FL_ENOSTEADY) out->why = STEADY_SINGULAR;
+    if (status != FL_OK) return status;
+    if ((status = linsub_init(&sub, v)) != FL_OK) return status;
+    steady_opts_t lo = *o;
+    lo.P = P;
+    lo.has_P = 1;
+    status = ctx_init(&c, &sub.v, &lo);
+    if (status == FL_OK) {
+        c.vg.psi_max = HUGE_VAL;     /* the linear theory has no yaw limit */
+        fill(&c, x, out, row, o->sat);
+        status = FL_OK;
+    }
+    track_free(c.trk);
+    linsub_free(&sub);
+    return status;
+}
+
+int steady_solve(const vehicle_t *v, const steady_opts_t *o,
+                 steady_t *out, double *row)
+{
+    ctx_t c;
+    gsl_multiroot_fdfsolver *s = NULL;
+    double tol = o->tol > 0 ? o->tol : STEADY_TOL_DEFAULT;
+    double P = o->has_P ? o->P : v->P;
+    double x[NMAX], xl[NMAX];
+    attempt_t a;
+    int status;
+
+    memset(out, 0, sizeof *out);
+    out->kappa = o->kappa;
+    out->P = P;
+    out->kappa_reached = NAN;
+    out->fail_kappa = o->kappa;
+    if (!isfinite(o->kappa) || !isfinite(P)) return FL_EINVAL;
+    if (o->linear) return solve_linear_mode(v, o, out, row);
+
+    status = ctx_init(&c, v, o);
+    if (status == FL_OK) {
+        s = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, c.n);
+        if (!s) status = FL_ENOMEM;
+    }
+    if (status != FL_OK) goto done;
+
+    if (o->init && isfinite(o->init_kappa)) {
+        /* a steady state of a neighbouring curve: continue from it */
+        status = path(&c, s, tol, o->init_kappa, P, o->init, o->kappa, P, x, out);
+        if (status == FL_OK) goto found;
+        goto done;
+    }
+    if (o->init) {
+        status = solve_once(&c, s, o->init, tol, &a);
+        out->nsteps++;
+        if (status == FL_OK) {
+            memcpy(x, a.x, c.n * sizeof *x);
+            goto found;
+        }
+        if (status != FL_ENOSTEADY) goto done;
+        /* only a guess: fall back to the path from a gentle curve */
+    }
+
+    /* From a curve gentle enough for the linear theory, along to this one. */
+    status = steady_linear(v, o->kappa, P, xl);
+    if (status == FL_ENOSTEADY) {
+        memset(xl, 0, sizeof xl);   /* no linear guide: start at rest */
+    } else if (status != FL_OK) {
+        goto done;
+    }
+    {
+        double ymax = 0, lmin = HUGE_VAL, t0;
+        for (size_t i = 0; i < c.n / 2; i++) {
+            ymax = fmax(ymax, fabs(xl[2 * i]));
+            lmin = fmin(lmin, axle_l(v, i));
+        }
+        t0 = ymax > PATH_Y_SMALL * lmin ? PATH_Y_SMALL * lmin / ymax : 1;
+        /* the creep forces of the linear state must be small too: their
+         * creepages grow with the curvature, ~ l*kappa at most */
+        for (int i = 0; i < v->naxles; i++) {
+            const creep_t *law = v->ws[i]->creep;
+            if (!creep_saturates(law) || !(law->mu > 0)) continue;
+            double u = fmax(law->fx, law->fy) *
+                       (fabs(o->kappa) * v->ws[i]->l + fabs(xl[2 * i + 1])) /
+                       (law->mu * v->ws[i]->W);
+            if (u * t0 > PATH_U_SMALL) t0 = PATH_U_SMALL / u;
+        }
+        if (o->kappa == 0) t0 = 1;
+        double x0[NMAX];
+        if (t0 < 1) {
+            status = steady_linear(v, t0 * o->kappa, t0 * P, x0);
+            if (status != FL_OK) memset(x0, 0, sizeof x0);
+            status = set_curve(&c, t0 * o->kappa, t0 * P);
+            if (status != FL_OK) goto done;
+        } else {
+            memcpy(x0, xl, sizeof x0);
+        }
+        out->nsteps++;
+        status = solve_once(&c, s, x0, tol, &a);
+        if (status == FL_ENOSTEADY) {
+            out->why = a.why;
+            out->eval_status = a.eval_status;
+            out->fail_kappa = c.kappa;
+            out->fail_psi = a.psi;
+            out->fail_adh = a.adh;
+            out->fail_residual = a.residual;
+        }
+        if (status != FL_OK) goto done;
+        if (t0 < 1) {
+            status = path(&c, s, tol, t0 * o->kappa, t0 * P, a.x,
+                          o->kappa, P, x, out);
+            if (status != FL_OK) goto done;
+        } else {
+            memcpy(x, a.x, c.n * sizeof *x);
+        }
+    }
+
+found:
+    status = set_curve(&c, o->kappa, P);
+    if (status == FL_OK) fill(&c, x, out, row, o->sat);
+done:
+    out->iters = c.iters;
+    gsl_multiroot_fdfsolver_free(s);
+    track_free(c.trk);
+    return status;
+}
+
+/* ---- limiting radius ----------------------------------------------------- */
+
+static int good(int status, const steady_t *st)
+{
+    return status == FL_OK && !st->saturated;
+}
+
+/* One solve at radius R, continued from the steady state `from`. */
+static int limit_solve(const vehicle_t *v, steady_opts_t *so, double R,
+                       const steady_t *from, steady_t *cur)
+{
+    so->kappa = 1 / R;
+    so->init = from ? from->x : NULL;
+    so->init_kappa = from ? from->kappa : NAN;
+    return steady_solve(v, so, cur, NULL);
+}
+
+int steady_limit_radius(const vehicle_t *v, const steady_limit_opts_t *o,
+                        double *R, steady_t *out, double *row, int *why_limit)
+{
+    steady_opts_t so = o->solve;
+    steady_t cur, best;
+    double Rgood, Rbad, step = o->step > 1 ? o->step : 2.0;
+    double rtol = o->rtol > 0 ? o->rtol : 1e-4;
+    vehicle_t vp = *v;
+    int status;
+
+    *why_limit = 0;
+    if (!(o->from > 0) || !(o->to > o->from) || !isfinite(o->to)) return FL_EINVAL;
+    so.linear = 0;
+    vp.P = so.has_P ? so.P : v->P;
+    status = limit_solve(v, &so, o->to, NULL, &cur);
+    if (status != FL_OK && status != FL_ENOSTEADY) return status;
+    *out = cur;
+    *R = o->to;
+    if (!good(status, &cur)) {
+        *why_limit = 1;
+        if (status == FL_OK && row) vehicle_channels_fill(&vp, &cur.st, row);
+        return FL_ENOSTEADY;
+    }
+    best = cur;
+    Rgood = o->to;
+    /* down from `to` with continuation, until the first failure */
+    for (;;) {
+        double Rn = fmax(Rgood / step, o->from);
+        status = limit_solve(v, &so, Rn, &best, &cur);
+        if (status != FL_OK && status != FL_ENOSTEADY) return status;
+        if (!good(status, &cur)) { Rbad = Rn; break; }
+        best = cur;
+        Rgood = Rn;
+        if (Rn <= o->from) { *why_limit = 2; break; }
+    }
+    /* bisection in ln R, each solve continued from the nearest good state */
+    while (!*why_limit && Rgood / Rbad - 1 > rtol) {
+        double Rm = sqrt(Rgood * Rbad);
+        status = limit_solve(v, &so, Rm, &best, &cur);
+        if (status != FL_OK && status != FL_ENOSTEADY) return status;
+        if (good(status, &cur)) {
+            best = cur;
+            Rgood = Rm;
+        } else {
+            Rbad = Rm;
+        }
+    }
+    *R = Rgood;
+    *out = best;
+    if (row) vehicle_channels_fill(&vp, &best.st, row);
+    return *why_limit ? FL_ENOSTEADY : FL_OK;
+}

@@ -1,0 +1,105 @@
+/* Steady curving (MODEL.md sec. 7): on a constant curve, the state of a
+ * free wheelset or a flexible truck whose rates are all zero.
+ *
+ * The non-linear steady state is found by GSL's scaled hybrid method
+ * (hybridsj) with a forward-difference Jacobian, by continuation in
+ * curvature from a gentle curve where the linear theory is accurate (or
+ * from a given state).  The linear theory's steady state (linear creep with
+ * the law's initial slope, a conical profile with alpha = g'(delta0)) is
+ * solved directly as a linear system.
+ *
+ * The residual of a state is the largest rate with yaw rates multiplied by
+ * l: max_i(|y_i'|, |l*psi_i'|), a dimensionless creepage, so a tolerance
+ * means the same in any units. */
+#ifndef FLANGE_STEADY_H
+#define FLANGE_STEADY_H
+
+#include <signal.h>
+#include <stddef.h>
+#include "model/vehicle.h"
+
+#define STEADY_TOL_DEFAULT 1e-10       /* accepted residual (creepage) */
+#define STEADY_SAT_EXACT   (1 - 1e-9)  /* adhesion use: laws that reach mu*N */
+#define STEADY_SAT_ASYMPT  0.99        /* laws that only approach it (Polach) */
+
+/* Why no steady state was found (steady_t.why). */
+enum steady_why {
+    STEADY_FOUND = 0,
+    STEADY_NOCONV,      /* the root finder stalled: residual stayed above tol */
+    STEADY_YAW,         /* the only solution has |psi| beyond psi_max */
+    STEADY_EVAL,        /* the model failed at the state (off profile, ...) */
+    STEADY_SINGULAR,    /* linear theory: the linear system is singular */
+    STEADY_NWHY
+};
+
+typedef struct steady_opts {
+    double kappa;          /* curvature 1/R of the curve (0: tangent) */
+    double P;              /* frame force, used when has_P */
+    int has_P;             /* otherwise the vehicle's own P */
+    int linear;            /* solve the linear theory instead */
+    const double *init;    /* starting state (vehicle_dim values) or NULL */
+    double init_kappa;     /* curvature at which init is steady, or NAN if
+                              init is only a guess */
+    double tol;            /* accepted residual; <= 0: STEADY_TOL_DEFAULT */
+    double sat;            /* adhesion use counted as saturated; <= 0: the
+                              law's default (STEADY_SAT_EXACT / _ASYMPT) */
+    volatile sig_atomic_t *interrupt;   /* polled; FL_EINTR */
+} steady_opts_t;
+
+typedef struct steady {
+    double x[4];           /* the state (y1, psi1[, y2, psi2]) */
+    vehicle_state_t st;    /* everything at x, with the vehicle's guards */
+    double kappa, P;       /* the curve and frame force solved for */
+    double residual;       /* at x (creepage units) */
+    double adh_max;        /* largest adhesion use F/(mu N) of any wheel */
+    int saturated;         /* adh_max >= the saturation threshold */
+    int iters;             /* root-finder iterations, all steps */
+    int nsteps;            /* continuation steps taken */
+    /* When status is FL_ENOSTEADY: */
+    int why;               /* enum steady_why */
+    int eval_status;       /* STEADY_EVAL: the model's status code */
+    double kappa_reached;  /* last curvature with a steady state on the
+                              continuation path (NAN if none) */
+    double reached_adh;    /* largest adhesion use there */
+    double fail_kappa;     /* curvature of the failing step */
+    double fail_psi;       /* largest |psi| at the failing state */
+    double fail_adh;       /* largest adhesion use there */
+    double fail_residual;  /* residual there */
+} steady_t;
+
+void steady_opts_default(steady_opts_t *o);
+
+/* Solve.  Returns FL_OK (out filled, row filled with vehicle_nchannels(v)
+ * channels if row is not NULL), FL_ENOSTEADY (out->why and the fail_*
+ * fields say why), or a hard error: FL_ECALLBACK, FL_EINTR, FL_ENOMEM,
+ * FL_EINVAL.  With o->linear the channels are those of the linear
+ * substitute vehicle (conical profile, linear creep). */
+int steady_solve(const vehicle_t *v, const steady_opts_t *o,
+                 steady_t *out, double *row);
+
+/* The linear theory's steady state at curvature kappa and frame force P:
+ * x (vehicle_dim values).  FL_OK, FL_ENOSTEADY (singular system),
+ * FL_EINVAL, or a profile/law status (callbacks). */
+int steady_linear(const vehicle_t *v, double kappa, double P, double *x);
+
+/* The adhesion use of the wheels at a state and the saturation threshold
+ * the vehicle's laws imply (sat <= 0) or sat itself. */
+double steady_adh_max(const vehicle_t *v, const vehicle_state_t *st);
+double steady_sat_threshold(const vehicle_t *v, double sat);
+
+/* The smallest radius (> 0) in [from, to] with a steady state in which no
+ * wheel saturates: radii are scanned down from `to` by factors of `step`
+ * (> 1) with continuation, then the bracket is bisected in log R until
+ * R_good/R_bad - 1 <= rtol.  out holds the steady state at *R.  FL_OK;
+ * FL_ENOSTEADY with *why_limit set when there is no limit in the bracket:
+ * 1 = no unsaturated steady state even at `to` (out describes the failure
+ * there), 2 = unsaturated steady states down to `from` (out is at from). */
+typedef struct steady_limit_opts {
+    double from, to, rtol, step;
+    steady_opts_t solve;   /* P, tol, sat, interrupt; kappa and init unused */
+} steady_limit_opts_t;
+
+int steady_limit_radius(const vehicle_t *v, const steady_limit_opts_t *o,
+                        double *R, steady_t *out, double *row, int *why_limit);
+
+#endif
