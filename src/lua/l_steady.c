@@ -93,9 +93,10 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
         ADD(": the linear equations are singular (zero conicity or creep "
             "coefficient)");
     } else {
-        if (adh >= sat)
-            ADD(": the %s cannot steer at the friction limit (adhesion use "
-                "%.4g);", axle_word(v), adh);
+        /* the branch usually ends in a fold just short of full adhesion */
+        if (adh >= STEADY_NEAR_SAT * sat)
+            ADD(": the %s cannot steer %s the friction limit (adhesion use "
+                "%.4g);", axle_word(v), adh >= sat ? "at" : "near", adh);
         else
             ADD(":");
         if (st->why == STEADY_YAW)

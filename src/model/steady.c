@@ -15,6 +15,7 @@
 #define NMAX 4
 #define PENALTY 1e6          /* residual reported for a state the model rejects */
 #define MAXIT_DIRECT 100     /* root-finder iterations of one solve */
+#define MAXIT_PATH 30        /* ... of a continuation step (a close guess) */
 #define FD_REL 1e-7          /* forward-difference step, relative */
 #define PATH_MIN_STEP 1e-4   /* smallest continuation step in ln(kappa) */
 #define PATH_Y_SMALL 1e-3    /* start of a path: linear |y| <= this * l */
@@ -213,7 +214,7 @@ static int set_curve(ctx_t *c, double kappa, double P)
 /* Solve at the current curve from x0.  Returns FL_OK (a = the accepted
  * state), FL_ENOSTEADY (a says why) or a hard status. */
 static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
-                      double tol, attempt_t *a)
+                      double tol, int maxit, attempt_t *a)
 {
     double f0[NMAX];
     gsl_vector_const_view xv = gsl_vector_const_view_array(x0, c->n);
@@ -246,7 +247,7 @@ static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
             a->psi = psi_absmax(x0, c->n);
             return FL_ENOSTEADY;
         }
-        for (int it = 0; it < MAXIT_DIRECT; it++) {
+        for (int it = 0; it < maxit; it++) {
             if (c->interrupt && *c->interrupt) return FL_EINTR;
             status = gsl_multiroot_fdfsolver_iterate(s);
             c->iters++;
@@ -310,7 +311,7 @@ static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol,
         double kn = logmode ? kA * exp(tn * L) : kA + tn * (kB - kA);
         double Pn = PA + tn * (PB - PA);
         double kc = logmode ? kA * exp(tau * L) : kA + tau * (kB - kA);
-        int status, tries;
+        int status;
 
         if (tn == 1) kn = kB;
         if (have_prev) {
@@ -324,9 +325,9 @@ static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol,
         status = set_curve(c, kn, Pn);
         if (status != FL_OK) return status;
         out->nsteps++;
-        status = solve_once(c, s, xpred, tol, &a);
-        for (tries = 0; status == FL_ENOSTEADY && tries < 1; tries++)
-            status = solve_once(c, s, x, tol, &a);   /* without the predictor */
+        status = solve_once(c, s, xpred, tol, MAXIT_PATH, &a);
+        if (status == FL_ENOSTEADY && have_prev)
+            status = solve_once(c, s, x, tol, MAXIT_PATH, &a);  /* without the predictor */
         if (status == FL_OK) {
             memcpy(xprev, x, c->n * sizeof *x);
             memcpy(x, a.x, c->n * sizeof *x);
@@ -571,7 +572,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
         goto done;
     }
     if (o->init) {
-        status = solve_once(&c, s, o->init, tol, &a);
+        status = solve_once(&c, s, o->init, tol, MAXIT_DIRECT, &a);
         out->nsteps++;
         if (status == FL_OK) {
             memcpy(x, a.x, c.n * sizeof *x);
@@ -616,7 +617,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
             memcpy(x0, xl, sizeof x0);
         }
         out->nsteps++;
-        status = solve_once(&c, s, x0, tol, &a);
+        status = solve_once(&c, s, x0, tol, MAXIT_DIRECT, &a);
         if (status == FL_ENOSTEADY) {
             out->why = a.why;
             out->eval_status = a.eval_status;

@@ -21,6 +21,7 @@
 #define STEADY_TOL_DEFAULT 1e-10       /* accepted residual (creepage) */
 #define STEADY_SAT_EXACT   (1 - 1e-9)  /* adhesion use: laws that reach mu*N */
 #define STEADY_SAT_ASYMPT  0.99        /* laws that only approach it (Polach) */
+#define STEADY_NEAR_SAT    0.9         /* messages: "near the friction limit" */
 
 /* Why no steady state was found (steady_t.why). */
 enum steady_why {

@@ -1,0 +1,348 @@
+/* Steady curving against theory: the linear closed forms (issue 3, MODEL.md
+ * sec. 7), symmetry, the free-wheelset limits, the friction limit and the
+ * limiting radius. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+
+#include "model/status.h"
+#include "model/profile.h"
+#include "model/creep.h"
+#include "model/wheelset.h"
+#include "model/vehicle.h"
+#include "model/track.h"
+#include "model/steady.h"
+
+#define NEAR(a, b, tol, what) near_((a), (b), (tol), (what), __FILE__, __LINE__)
+static void near_(double a, double b, double tol, const char *what,
+                  const char *file, int line)
+{
+    if (!(fabs(a - b) <= tol)) {
+        print_error("%s: got %.17g, expected %.17g within %g\n", what, a, b, tol);
+        _fail(file, line);
+    }
+}
+#define RNEAR(a, b, rtol, what) NEAR(a, b, (rtol) * fabs(b), what)
+
+/* The report's wheelset: r = 15 in, 2l = 60 in, conicity 1/20; a typical
+ * load and creep coefficient. */
+#define R0 15.0
+#define L0 30.0
+#define ALPHA 0.05
+#define W0 20000.0
+#define F0 1e6
+#define MILE 63360.0
+#define FT 12.0
+
+static creep_t *law_make(enum creep_kind kind, double f, double mu)
+{
+    creep_t *law = creep_new(kind);
+    assert_non_null(law);
+    law->fx = law->fy = f;
+    law->mu = mu;
+    return law;
+}
+
+/* A flanged tread as a C callback: conicity 1/20 out to uf, then a flange
+ * whose slope rises as 3k(u - uf)^2 (about tan 70 deg 0.3 in further on). */
+#define UF 0.25
+#define KF 10.0
+static int flange_fn(void *ctx, double u, double *g, double *dg)
+{
+    (void)ctx;
+    double x = u > UF ? u - UF : 0;
+    *g = ALPHA * u + KF * x * x * x;
+    *dg = ALPHA + 3 * KF * x * x;
+    return FL_OK;
+}
+
+typedef struct rig {
+    profile_t *prof;
+    creep_t *law;
+    wheelset_t ws;
+    vehicle_t v;
+} rig_t;
+
+static void rig_free(rig_t *g)
+{
+    profile_free(g->prof);
+    creep_free(g->law);
+}
+
+/* A free wheelset (a = kL = kR = 0) or a truck. */
+static void rig_make(rig_t *g, profile_t *prof, creep_t *law, double W,
+                     int naxles, double a, double kL, double kR)
+{
+    g->prof = prof;
+    g->law = law;
+    g->ws = (wheelset_t){ R0, L0, W, 0.0, prof, law };
+    g->v = (vehicle_t){ naxles, { &g->ws, &g->ws }, a, kL, kR, 0.0,
+                        VEHICLE_PSI_MAX_DEFAULT };
+}
+
+static int solve_at(const vehicle_t *v, double R, int linear, steady_t *st)
+{
+    steady_opts_t o;
+    steady_opts_default(&o);
+    o.kappa = 1 / R;
+    o.linear = linear;
+    return steady_solve(v, &o, st, NULL);
+}
+
+/* Issue 3's closed form of the linear two-axle truck (gravitational
+ * stiffness negligible: W tiny).  The direct linear solve must match it to
+ * 1e-9 relative (the only differences are rounding and the W terms, which
+ * are of relative order W*alpha/(f*l) ~ 1e-15 here). */
+static void test_linear_truck_closed_form(void **state)
+{
+    (void)state;
+    const double a = 50, kL = 2e5, kR = 5e7, W = 1e-6, R = 2000 * FT;
+    const double r = R0, l = L0, f = F0, al = ALPHA;
+    rig_t g;
+    double x[4];
+    rig_make(&g, profile_conical(al), law_make(CREEP_LINEAR, f, 0), W, 2, a, kL, kR);
+    assert_int_equal(steady_linear(&g.v, 1 / R, 0, x), FL_OK);
+
+    double D = 4 * a * a * f * f * kL * l * al + 4 * f * f * kR * l * al + kR * kR * kL * r;
+    double psi1 = (a / R) * kR * kR * kL * r / D;
+    double psi3 = 2 * a * a * f * kR * kL * r / (R * D);
+    double ymean = r * l / (al * R) + r * kR * psi3 / (2 * f * l * al);
+    double ydiff = 2 * psi3 * (a + kR / (a * kL));
+    RNEAR(x[1], psi1, 1e-9, "psi1");
+    RNEAR(x[3], -psi1, 1e-9, "psi2");
+    RNEAR(0.5 * (x[0] + x[2]), ymean, 1e-9, "(y1 + y2)/2");
+    RNEAR(x[0] - x[2], ydiff, 1e-9, "y1 - y2");
+
+    /* the same through steady_solve's linear mode, with its channels */
+    steady_t st;
+    assert_int_equal(solve_at(&g.v, R, 1, &st), FL_OK);
+    RNEAR(st.x[1], psi1, 1e-9, "linear mode psi1");
+    RNEAR(st.st.psi3, psi3, 1e-9, "linear mode psi3");
+    assert_true(st.residual < 1e-15);
+    assert_false(st.saturated);
+    rig_free(&g);
+}
+
+/* Free wheelset, linear theory with gravitational stiffness: y' = 0 gives
+ * psi = Fg/(2f) = 2*W*alpha*y/(f*l), psi' = 0 gives y0 = r*l/(alpha*R)
+ * exactly; rounding only (1e-12). */
+static void test_linear_free_wheelset(void **state)
+{
+    (void)state;
+    const double R = MILE;
+    rig_t g;
+    double x[2];
+    rig_make(&g, profile_conical(ALPHA), law_make(CREEP_LINEAR, F0, 0), W0, 1, 0, 0, 0);
+    assert_int_equal(steady_linear(&g.v, 1 / R, 0, x), FL_OK);
+    double y0 = R0 * L0 / (ALPHA * R);
+    RNEAR(x[0], y0, 1e-12, "y0 = r l/(alpha R)");
+    RNEAR(x[1], 2 * W0 * ALPHA * y0 / (F0 * L0), 1e-12, "psi = Fg/(2f)");
+    /* a frame force on a free wheelset is held by lateral creep alone:
+     * psi' = 0 still fixes y, y' = 0 gives psi = (Fg - P)/(2f) */
+    const double P = 500;
+    assert_int_equal(steady_linear(&g.v, 1 / R, P, x), FL_OK);
+    RNEAR(x[0], y0, 1e-12, "y0 with P");
+    RNEAR(x[1], (4 * W0 * ALPHA * y0 / L0 - P) / (2 * F0), 1e-12, "psi with P");
+    rig_free(&g);
+}
+
+/* With a conical profile and linear creep the model is exactly the linear
+ * theory (Mg = 0, Fg = 4 W alpha y/l), so the root finder must land on the
+ * direct solution.  Tolerance from the residual: the yaw-rate row has slope
+ * alpha/r in y, so |dy| <= residual*r/alpha; 1e-7 in covers it. */
+static void test_nonlinear_equals_linear(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t st;
+    double x[4];
+    /* free wheelset at the report's radii */
+    rig_make(&g, profile_conical(ALPHA), law_make(CREEP_LINEAR, F0, 0), W0, 1, 0, 0, 0);
+    const double radii[] = { 5 * MILE, MILE, 2500 * FT, 500 * FT };
+    for (size_t k = 0; k < sizeof radii / sizeof *radii; k++) {
+        assert_int_equal(solve_at(&g.v, radii[k], 0, &st), FL_OK);
+        assert_int_equal(steady_linear(&g.v, 1 / radii[k], 0, x), FL_OK);
+        assert_true(st.residual <= STEADY_TOL_DEFAULT);
+        NEAR(st.x[0], x[0], 1e-7, "free wheelset y");
+        NEAR(st.x[1], x[1], 1e-9, "free wheelset psi");
+        assert_false(st.saturated);
+    }
+    /* MODEL sec. 9 check 2: with 0.3 in of clearance the report's conical
+     * wheelset reaches the flange at R = r l/(alpha 0.3) = 2500 ft */
+    assert_int_equal(solve_at(&g.v, 2500 * FT, 0, &st), FL_OK);
+    NEAR(st.x[0], 0.3, 1e-7, "flange contact at 2500 ft");
+    rig_free(&g);
+
+    /* a truck: the same, y to 1e-7 in, psi to 1e-9 rad */
+    rig_make(&g, profile_conical(ALPHA), law_make(CREEP_LINEAR, F0, 0), W0, 2,
+             50, 2e5, 5e7);
+    assert_int_equal(solve_at(&g.v, 3000 * FT, 0, &st), FL_OK);
+    assert_int_equal(steady_linear(&g.v, 1 / (3000 * FT), 0, x), FL_OK);
+    for (int k = 0; k < 4; k++)
+        NEAR(st.x[k], x[k], k % 2 ? 1e-9 : 1e-7, "truck state");
+    rig_free(&g);
+}
+
+/* MODEL sec. 9 check 4: curvature -kappa gives -y, -psi for a symmetric
+ * profile (the conical one).  Both solves stop at residual 1e-13, so the
+ * states agree to about that divided by the smallest slope (~1e-10). */
+static void test_mirror(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t sp, sm;
+    rig_make(&g, profile_conical(ALPHA), law_make(CREEP_COOPERRIDER, F0, 0.3), W0, 2,
+             50, 2e5, 5e7);
+    assert_int_equal(solve_at(&g.v, 2000 * FT, 0, &sp), FL_OK);
+    assert_int_equal(solve_at(&g.v, -2000 * FT, 0, &sm), FL_OK);
+    for (int k = 0; k < 4; k++)
+        NEAR(sm.x[k], -sp.x[k], 1e-9, "mirror");
+    rig_free(&g);
+}
+
+/* MODEL sec. 9 check 5: with kL = kR = 0 each axle of the truck steers as a
+ * free wheelset. */
+static void test_soft_truck_is_two_wheelsets(void **state)
+{
+    (void)state;
+    rig_t gt, gw;
+    steady_t st, sw;
+    profile_t *p = profile_callback(flange_fn, NULL);
+    assert_non_null(p);
+    rig_make(&gt, p, law_make(CREEP_COOPERRIDER, F0, 0.3), W0, 2, 50, 0, 0);
+    rig_make(&gw, NULL, gt.law, W0, 1, 0, 0, 0);
+    gw.ws.profile = p;
+    assert_int_equal(solve_at(&gt.v, 3000 * FT, 0, &st), FL_OK);
+    assert_int_equal(solve_at(&gw.v, 3000 * FT, 0, &sw), FL_OK);
+    NEAR(st.x[0], sw.x[0], 1e-7, "front axle y");
+    NEAR(st.x[2], sw.x[0], 1e-7, "rear axle y");
+    NEAR(st.x[1], sw.x[1], 1e-9, "front axle psi");
+    rig_free(&gt);
+}
+
+/* The free flanged wheelset with friction (MODEL sec. 7): above the
+ * limiting radius it tracks where r1 - r2 = 2 r l/R (pure rolling, to first
+ * order); at the limit the lateral creep force that holds Fg is at the
+ * friction capacity, so Fg <= mu*(N1 + N2) with near equality; in a tighter
+ * curve there is no steady state. */
+static void test_flanged_friction_limit(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t st;
+    steady_limit_opts_t lo = { 0 };
+    double R;
+    int why;
+    rig_make(&g, profile_callback(flange_fn, NULL),
+             law_make(CREEP_COOPERRIDER, F0, 0.2), W0, 1, 0, 0, 0);
+
+    /* gentle curve: the rolling position; R(y) = 2 r l/(r1 - r2) holds to
+     * first order (the lateral creepage psi is ~ Fg/2f), 1e-3 relative */
+    assert_int_equal(solve_at(&g.v, MILE, 0, &st), FL_OK);
+    double Rt = 2 * R0 * L0 / (st.st.ax[0].geom.r1 - st.st.ax[0].geom.r2);
+    RNEAR(Rt, MILE, 1e-3, "tracking radius of the steady y");
+
+    /* the limiting radius, and Fg there against the friction capacity:
+     * Fg = -(Fy1 + Fy2) <= mu (N1 + N2) exactly (plus the regularisation),
+     * and within 5% of it because the creep force is almost all lateral */
+    lo.from = 100 * FT;
+    lo.to = 5 * MILE;
+    lo.rtol = 1e-5;
+    steady_opts_default(&lo.solve);
+    assert_int_equal(steady_limit_radius(&g.v, &lo, &R, &st, NULL, &why), FL_OK);
+    const ws_geom_t *gm = &st.st.ax[0].geom;
+    double cap = 0.2 * (gm->N1 + gm->N2);
+    assert_true(gm->Fg <= cap * (1 + 1e-6));
+    assert_true(gm->Fg >= 0.95 * cap);
+    assert_false(st.saturated);
+    print_message("limit radius %.6g ft, y %.6g in, Fg/cap %.6g, adh %.6g\n",
+                  R / FT, st.x[0], gm->Fg / cap, st.adh_max);
+
+    /* just inside the limit: no steady state without saturation */
+    steady_t in;
+    int s_in = solve_at(&g.v, R * (1 - 1e-4), 0, &in);
+    assert_true(s_in == FL_ENOSTEADY || in.saturated);
+
+    /* a tight curve: none at all; the path from gentle curves ends at the
+     * limit, where adh_max >= Fg/(mu (N1 + N2)) >= 0.95 (as above) */
+    assert_int_equal(solve_at(&g.v, 500 * FT, 0, &st), FL_ENOSTEADY);
+    assert_true(st.reached_adh >= 0.95);
+    assert_true(1 / st.kappa_reached >= R * (1 - 1e-3));
+    rig_free(&g);
+}
+
+/* limit_radius brackets the first saturation of a fine sweep from large
+ * radii downward (1% steps, continuation from each neighbour). */
+static void test_limit_brackets_sweep(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t st, prev;
+    steady_opts_t o;
+    steady_limit_opts_t lo = { 0 };
+    double Rlim, Rk = 4000 * FT, Rprev = NAN;
+    int why, status, have = 0;
+    /* a stiff truck with a conical profile: it slides before it flanges */
+    rig_make(&g, profile_conical(ALPHA), law_make(CREEP_COOPERRIDER, F0, 0.25), W0, 2,
+             50, 5e5, 2e8);
+    lo.from = 100 * FT;
+    lo.to = 20 * MILE;
+    lo.rtol = 1e-6;
+    steady_opts_default(&lo.solve);
+    assert_int_equal(steady_limit_radius(&g.v, &lo, &Rlim, &st, NULL, &why), FL_OK);
+    steady_opts_default(&o);
+    for (;; Rk /= 1.01) {
+        o.kappa = 1 / Rk;
+        if (have) {
+            o.init = prev.x;
+            o.init_kappa = prev.kappa;
+        }
+        status = steady_solve(&g.v, &o, &st, NULL);
+        if (status != FL_OK || st.saturated) break;
+        prev = st;
+        have = 1;
+        Rprev = Rk;
+        assert_true(Rk > 10 * FT);
+    }
+    print_message("limit %.8g ft; sweep: last good %.8g ft, first bad %.8g ft\n",
+                  Rlim / FT, Rprev / FT, Rk / FT);
+    assert_true(have);
+    assert_true(Rlim <= Rprev * (1 + 1e-6));
+    assert_true(Rlim >= Rk * (1 - 1e-6));
+    rig_free(&g);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t st;
+    double x[2];
+    rig_make(&g, profile_conical(0.0), law_make(CREEP_LINEAR, F0, 0), W0, 1, 0, 0, 0);
+    /* zero conicity: the free wheelset cannot steer at all */
+    assert_int_equal(steady_linear(&g.v, 1 / MILE, 0, x), FL_ENOSTEADY);
+    assert_int_equal(solve_at(&g.v, MILE, 1, &st), FL_ENOSTEADY);
+    assert_int_equal(st.why, STEADY_SINGULAR);
+    assert_int_equal(solve_at(&g.v, NAN, 0, &st), FL_EINVAL);
+    rig_free(&g);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_linear_truck_closed_form),
+        cmocka_unit_test(test_linear_free_wheelset),
+        cmocka_unit_test(test_nonlinear_equals_linear),
+        cmocka_unit_test(test_mirror),
+        cmocka_unit_test(test_soft_truck_is_two_wheelsets),
+        cmocka_unit_test(test_flanged_friction_limit),
+        cmocka_unit_test(test_limit_brackets_sweep),
+        cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
