@@ -1,0 +1,53 @@
+return {
+  { kind = "topic", name = "steady", summary = "steady curving, sweeps and the limiting radius",
+    text = [[On a curve of constant radius a vehicle moving slowly settles, if it can, into a state where nothing changes along the track: every rate y' and psi' is zero.  This is steady curving (MODEL.md section 7).  flange.steady finds that state for a free wheelset or a flexible truck, flange.sweep follows it along a list of radii (or of any other parameter), and flange.limit_radius finds the tightest curve the vehicle takes without a wheel sliding.
+
+The non-linear state is a root of the rates, found by GSL's scaled hybrid method (hybridsj) with a forward-difference Jacobian.  To stay on the physical branch the search starts on a gentle curve, where the linear theory is accurate, and follows the solution to the requested radius by continuation in curvature (the curvature at most doubles per step; a failing step is halved until the radius changes by less than 0.01%).  Where the branch ends - typically a fold just short of full adhesion, because the wheels cannot steer the vehicle round a tighter curve - there is no steady state, and the functions say so and why.
+
+The residual of a state is its largest rate, with the yaw rates multiplied by l so that both are creepages: it is dimensionless, so a tolerance means the same in any units.  A state is accepted when its residual is at most 1e-10 (option tol) and every |psi| is within the vehicle's small-angle limit psi_max (0.1 rad by default).
+
+A state is saturated when a wheel's adhesion use F/(mu N) reaches the friction limit: 1 - 1e-9 for laws that reach mu N (Cooperrider), 0.99 for laws that only approach it (Polach and other smooth laws); option sat sets another threshold.  A linear law never saturates.
+
+The linear theory (option linear = true) replaces the profile by a cone of conicity alpha = g'(delta0) and the creep law by a linear one with the law's initial slope, keeps the gravitational stiffness 4 W alpha/l, and solves the resulting linear equations directly.  For a truck with negligible gravitational stiffness it is Newland's closed form.]] },
+
+  { name = "flange.steady", topic = "steady",
+    usage = "flange.steady(vehicle, {radius =, P =, init =, linear =, tol =, sat =})",
+    summary = "the steady state on a constant curve",
+    text = [[Finds the state of a wheelset or truck with all rates zero on a curve of radius radius (required, non-zero; negative turns the other way).
+
+Options: P the lateral force on the frame (default the vehicle's own P; a free wheelset carries it itself); init a starting state {y1 =, psi1 = [, y2 =, psi2 =]} (any table with those fields, such as an earlier steady state; without it the search continues from a gentle curve); linear = true for the linear theory's steady state instead; tol the accepted residual (default 1e-10, a creepage); sat the adhesion use counted as saturated.
+
+Returns a table with the same channel names as a row of flange.simulate's result (y1, psi1, ..., Fy11, adh11, L11, ...), plus saturated (a boolean: a wheel is at the friction limit), residual, and R.  Where there is no steady state it returns nil and a message that says why, e.g. that the wheelset cannot steer near the friction limit, the yaw exceeds the small-angle limit, or the search stalled, and down to which radius steady states were found.  Bad arguments raise errors.
+
+Example:
+  local ws = flange.wheelset{r = 15, l = 30, W = 20000,
+    profile = flange.profile.conical(0.05), creep = flange.creep.linear{f = 1e6}}
+  local st = flange.steady(ws, {radius = flange.units.mile})
+  print(st.y1)   -- r*l/(alpha*R) = 0.142 in]] },
+
+  { name = "flange.sweep", topic = "steady",
+    usage = "flange.sweep(vehicle, {radius = {...}} [, opts])  or  flange.sweep(function(value) return vehicle end, {name = {...}}, opts)",
+    summary = "steady states along a list of radii or of any parameter",
+    text = [[With a vehicle, solves flange.steady at each radius of the list in turn, each search continued from the neighbour's steady state.  Returns a result (see flange.simulate) with the columns R, the channels, saturated (0 or 1), found (1 where a steady state exists) and residual, one row per radius; where there is no steady state the row has found = 0 and NaN channels.  With opts.stop = true the sweep ends instead at the first radius without one (that row is left out).  The second result is the message for the first radius without a steady state, or nil.
+
+With a function, sweeps any parameter: the second argument names it and lists its values, and the function is called with each value and must return the vehicle for it (a wheelset or truck, the same kind each time).  opts.radius gives the curve (required unless the parameter is radius itself).  The parameter is the first column, then R and the rest; each search starts from the previous steady state as a guess.
+
+Options: radius, P, init (a start for the first value), linear, tol, sat, stop, as for flange.steady.
+
+Example:
+  local res = flange.sweep(truck, {radius = {6000, 4000, 3000, 2000}})
+  local byfriction = flange.sweep(function(mu)
+      return make_truck(flange.creep.cooperrider{f = 1e6, mu = mu})
+    end, {mu = {0.1, 0.2, 0.3}}, {radius = 500 * flange.units.ft})]] },
+
+  { name = "flange.limit_radius", topic = "steady",
+    usage = "flange.limit_radius(vehicle [, {from =, to =, rtol =, P =, tol =, sat =}])",
+    summary = "the smallest radius with an unsaturated steady state",
+    text = [[Finds the smallest curve radius with a steady state in which no wheel saturates.  Radii are scanned down from to by factors of 2, each solve continued from the last good one, until the first radius without such a state; the bracket is then bisected in log R until it is narrower than rtol (relative, default 1e-4).  The bracket defaults to from = 20*l and to = 1e5*l (l of the leading wheelset).  The scan assumes that larger radii are easier; it reports the first limit found from above.
+
+Returns R (the good end of the final bracket, within rtol of the limit) and the steady state there (as flange.steady returns it).  Returns nil and a message when no radius in the bracket has an unsaturated steady state (even at to), or when every radius down to from has one (the limit is smaller).  P, tol and sat as for flange.steady.
+
+Example:
+  local R, st = flange.limit_radius(ws, {from = 100 * flange.units.ft})
+  print(R / flange.units.ft, st.y1, st.adh11)]] },
+}
