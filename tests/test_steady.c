@@ -17,6 +17,7 @@
 #include "model/vehicle.h"
 #include "model/track.h"
 #include "model/steady.h"
+#include "solve/integrate.h"
 
 #define NEAR(a, b, tol, what) near_((a), (b), (tol), (what), __FILE__, __LINE__)
 static void near_(double a, double b, double tol, const char *what,
@@ -317,6 +318,53 @@ static void test_limit_brackets_sweep(void **state)
     rig_free(&g);
 }
 
+/* The right-hand side for integ_run. */
+typedef struct run_ctx { const vehicle_t *v; const track_t *trk; vehicle_state_t st; } run_ctx_t;
+static int run_rhs(double s, const double *x, double *dx, void *p)
+{
+    run_ctx_t *c = p;
+    int status = vehicle_evaluate(c->v, c->trk, s, x, &c->st);
+    if (status != FL_OK) return status;
+    for (int i = 0; i < c->v->naxles; i++) {
+        dx[2 * i] = c->st.ax[i].dy;
+        dx[2 * i + 1] = c->st.ax[i].dpsi;
+    }
+    return FL_OK;
+}
+
+/* A flexible truck's kinematic mode is damped (the report's figure 12), so
+ * a long run from rest on a constant curve ends at the steady state.  With
+ * these stiffnesses the transient falls by about 1e-5 per 5000 in; after
+ * 25000 in it is far below the tolerances 1e-8 in and 1e-10 rad, which
+ * leave room for the steady residual (1e-13) divided by the slopes. */
+static void test_long_run_ends_steady(void **state)
+{
+    (void)state;
+    rig_t g;
+    steady_t st;
+    const double R = 2000 * FT;
+    rig_make(&g, profile_callback(flange_fn, NULL),
+             law_make(CREEP_COOPERRIDER, F0, 0.3), W0, 2, 50, 2e5, 5e7);
+    assert_int_equal(solve_at(&g.v, R, 0, &st), FL_OK);
+    assert_true(st.x[0] > UF);   /* the leading axle is on its flange */
+
+    track_t *trk = track_constant(1 / R, 1e6);
+    assert_non_null(trk);
+    run_ctx_t c = { .v = &g.v, .trk = trk };
+    integ_opts_t io;
+    integ_report_t rep;
+    double x[4] = { 0, 0, 0, 0 };
+    integ_opts_default(&io);
+    io.from = 0;
+    io.to = 25000;
+    io.step = 5;
+    assert_int_equal(integ_run(run_rhs, &c, 4, x, &io, NULL, NULL, &rep), FL_OK);
+    for (int k = 0; k < 4; k++)
+        NEAR(x[k], st.x[k], k % 2 ? 1e-10 : 1e-8, "end of the run");
+    track_free(trk);
+    rig_free(&g);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -342,6 +390,7 @@ int main(void)
         cmocka_unit_test(test_soft_truck_is_two_wheelsets),
         cmocka_unit_test(test_flanged_friction_limit),
         cmocka_unit_test(test_limit_brackets_sweep),
+        cmocka_unit_test(test_long_run_ends_steady),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
