@@ -62,7 +62,7 @@ static const char *axle_word(const vehicle_t *v)
 /* ---- results --------------------------------------------------------- */
 
 static void push_steady(lua_State *L, const vehicle_t *v, const steady_t *st,
-                        const double *row)
+                        const double *row, double R)
 {
     size_t n = vehicle_nchannels(v);
     lua_createtable(L, 0, (int)n + 3);
@@ -74,7 +74,7 @@ static void push_steady(lua_State *L, const vehicle_t *v, const steady_t *st,
     lua_setfield(L, -2, "saturated");
     lua_pushnumber(L, st->residual);
     lua_setfield(L, -2, "residual");
-    lua_pushnumber(L, st->kappa != 0 ? 1 / st->kappa : HUGE_VAL);
+    lua_pushnumber(L, R);     /* as given: 1/(1/R) need not be R */
     lua_setfield(L, -2, "R");
 }
 
@@ -156,7 +156,7 @@ static int l_steady_steady(lua_State *L)
     l_callback_enter(L);
     status = steady_solve(v, &so, &st, row);
     if (status == FL_OK) {
-        push_steady(L, v, &st, row);
+        push_steady(L, v, &st, row, R);
         return 1;
     }
     if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
@@ -400,7 +400,7 @@ static int l_steady_limit_radius(lua_State *L)
     status = steady_limit_radius(v, &lo, &R, &st, row, &why);
     if (status == FL_OK) {
         lua_pushnumber(L, R);
-        push_steady(L, v, &st, row);
+        push_steady(L, v, &st, row, R);
         return 2;
     }
     if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
