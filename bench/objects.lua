@@ -1,0 +1,97 @@
+-- The vehicles and tracks every benchmark uses (bench/bench.c and the
+-- child scripts load this file).  Inch, lbf, radian.
+--
+-- The wheelset is the report's (r = 15 in, 2l = 60 in), W = 20 000 lbf per
+-- wheel, f = 1e6 lbf; the flanged profile is the S1002 wheel, as a table of
+-- the standard's points and as a degree-12 least-squares polynomial over
+-- u = -35 .. 38 mm (tread, flange root and flank), with the neutral point
+-- chosen for 0.3 in flange clearance.  The truck: a = 35 in (70 in
+-- wheelbase), kL = 2e5 lbf/in, kR = 5e7 lbf in/rad.
+local U = flange.units
+local B = {}
+
+B.r, B.l, B.W, B.f, B.mu = 15, 30, 20000, 1e6, 0.3
+B.alpha = 0.05
+B.a, B.kL, B.kR = 35, 2e5, 5e7
+B.radius = 1000 * U.ft           -- the curve of the curve-entry run
+
+local s1002 = flange.profile.load(flange.data("s1002-wheel-analytic.csv"),
+                                  { scale = U.mm, flip = true })
+B.delta0 = flange.profile.neutral(s1002, { clearance = 0.3 })
+
+B.profiles = {
+  conical = flange.profile.conical(B.alpha),
+  poly12 = (flange.profile.fit(s1002, 12, { from = -35 * U.mm, to = 38 * U.mm })),
+  table = s1002,
+}
+
+-- The degree-12 polynomial again, evaluated in Lua by the same Horner
+-- recurrence as the C code, so that runs with it follow the same states.
+do
+  local p = B.profiles.poly12
+  local c, u0, h = p:coeffs()
+  local n = #c
+  B.profiles.lua = flange.profile.lua(function(u)
+    local x = (u - u0) / h
+    local v, d = c[n], 0
+    for k = n - 1, 1, -1 do
+      d = d * x + v
+      v = v * x + c[k]
+    end
+    return v, d / h
+  end)
+end
+
+B.laws = {
+  linear = flange.creep.linear{ f = B.f },
+  cooperrider = flange.creep.cooperrider{ f = B.f, mu = B.mu },
+  polach = flange.creep.polach{ f = B.f, mu = B.mu, kA = 1, kS = 1 },
+}
+
+-- Cooperrider's cubic written in Lua (F and dF/dv of the creepage v), with
+-- the same regularising slope eps*f beyond saturation as the C law.
+do
+  local f, mu, eps = B.f, B.mu, 1e-6
+  B.laws.lua = flange.creep.lua(function(v, N)
+    local M = mu * N
+    local u = f * v / M
+    if u < 3 then
+      return M * (u - u * u / 3 + u * u * u / 27), f * (1 - 2 * u / 3 + u * u / 9)
+    end
+    return M * (1 + eps * (u - 3)), eps * f
+  end)
+end
+
+-- The profile each profile's delta0 and Lua twin refer to.
+local delta0 = { conical = 0, poly12 = B.delta0, table = B.delta0, lua = B.delta0 }
+
+function B.wheelset(profile, law)
+  return flange.wheelset{ r = B.r, l = B.l, W = B.W, delta0 = delta0[profile],
+                          profile = B.profiles[profile], creep = B.laws[law] }
+end
+
+function B.truck(profile, law)
+  return flange.truck{ wheelset = B.wheelset(profile, law), a = B.a, kL = B.kL, kR = B.kR }
+end
+
+-- One mile: tangent, spiral, curve, spiral, tangent; 2 in cant, 40 mph.
+function B.track()
+  return flange.track{
+    flange.tangent{ length = 6000 },
+    flange.spiral{ length = 12000 },
+    flange.curve{ radius = B.radius, length = 27360, cant = 2 },
+    flange.spiral{ length = 12000 },
+    flange.tangent{ length = 6000 },
+    speed = 40 * U.mile / 3600, body_weight = 40000,
+  }
+end
+
+-- 1000 radii, geometrically from 20 000 ft down to 300 ft.
+function B.radii(n)
+  n = n or 1000
+  local R, R1, R2 = {}, 20000 * U.ft, 300 * U.ft
+  for i = 1, n do R[i] = R1 * (R2 / R1) ^ ((i - 1) / (n - 1)) end
+  return R
+end
+
+return B
