@@ -912,7 +912,10 @@ static int sec_run(void)
                             "rtol = 1e-8, every = 12}); local i = res:info(); "
                             "return i.steps, i.evals, B.ref and B.maxdiff(res) end"))) {
         na("one-mile curve entry, rk8pd rtol 1e-8: wall time", "s", "%s", why);
-XX, "s", "%s", r.err);
+    } else {
+        t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL);
+        if (st) {
+            na("one-mile curve entry, rk8pd rtol 1e-8: wall time", "s", "%s", r.err);
         } else {
             row("one-mile curve entry, rk8pd rtol 1e-8: wall time", t, "s", runs, spread,
                 "%.0f steps; every = 12 in", r.steps);
