@@ -231,13 +231,17 @@ static int read_plain(const char *prompt, char **out)
     return *out ? LINE_OK : LINE_EOF;
 }
 
+/* Push the prompt (_PROMPT or _PROMPT2 when set) and return it; it stays
+ * on the stack while in use. */
 static const char *get_prompt(lua_State *L, int firstline)
 {
-    const char *p;
-    lua_getglobal(L, firstline ? "_PROMPT" : "_PROMPT2");
-    p = lua_tostring(L, -1);
-    lua_pop(L, 1);    /* a string in a global stays alive while in use */
-    return p ? p : (firstline ? "> " : ">> ");
+    if (lua_getglobal(L, firstline ? "_PROMPT" : "_PROMPT2") == LUA_TNIL) {
+        lua_pop(L, 1);
+        lua_pushstring(L, firstline ? "> " : ">> ");
+    }
+    luaL_tolstring(L, -1, NULL);   /* tostring, as lua.c does */
+    lua_remove(L, -2);
+    return lua_tostring(L, -1);
 }
 
 /* Push the next line; LINE_OK, LINE_EOF or LINE_INTR. */
@@ -246,8 +250,6 @@ static int pushline(lua_State *L, int firstline)
     char *line = NULL;
     const char *prompt = get_prompt(L, firstline);
     int st;
-    lua_pushstring(L, prompt);    /* keep the prompt alive */
-    prompt = lua_tostring(L, -1);
     st = use_readline ? read_readline(prompt, &line) : read_plain(prompt, &line);
     lua_pop(L, 1);
     if (st != LINE_OK) return st;
@@ -359,7 +361,10 @@ void repl_run(lua_State *L)
     sigemptyset(&sa.sa_mask);
     sa.sa_handler = on_sigint;          /* no SA_RESTART: wake pselect/fgets */
     sigaction(SIGINT, &sa, &oldint);
+    /* SIGWINCH also arrives while a chunk runs: it must not break its
+     * reads and writes (pselect returns early all the same) */
     sa.sa_handler = on_sigwinch;
+    sa.sa_flags = SA_RESTART;
     sigaction(SIGWINCH, &sa, &oldwinch);
     if (use_readline) {
         readline_setup();
@@ -368,8 +373,13 @@ void repl_run(lua_State *L)
     while ((status = loadline(L)) != -1) {
         if (status == -2) continue;
         if (status == LUA_OK) status = run_docall(L, 0, LUA_MULTRET);
-        if (status == LUA_OK) print_results(L);
-        else run_report(L, status);
+        if (status == LUA_OK) {
+            print_results(L);
+        } else {
+            /* the terminal has echoed ^C: the message starts a new line */
+            if (run_interrupted && use_readline) fputc('\n', stderr);
+            run_report(L, status);
+        }
     }
     lua_settop(L, 0);
     fputc('\n', stdout);
