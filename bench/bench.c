@@ -948,7 +948,7 @@ static int sec_sweep(void)
         na(fig, "s", "%s", first_line(why));
         return 0;
     }
-    why = lua_run_make(&r, "if not flange.sweep then error('no flange.sweep in this build') end "
+    why = lua_run_make(&r, "if not flange.sweep then error('no flange.sweep in this build', 0) end "
                        "local veh, R = B.truck('poly12', 'cooperrider'), B.radii(1000) "
                        "return function() "
                        "local res = flange.sweep(veh, {radius = R}); "
@@ -988,7 +988,7 @@ static int sec_plot(void)
         return 0;
     }
     snprintf(chunk, sizeof chunk,
-             "if not flange.plot then error('no flange.plot in this build') end "
+             "if not flange.plot then error('no flange.plot in this build', 0) end "
              "local x, y = {}, {} "
              "for i = 1, 100000 do x[i] = i; y[i] = math.sin(i / 500) * (1 + i / 1e5) end "
              "local out = '%s/plot.png' "
