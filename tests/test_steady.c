@@ -186,6 +186,17 @@ static void test_nonlinear_equals_linear(void **state)
     assert_int_equal(steady_linear(&g.v, 1 / (3000 * FT), 0, x), FL_OK);
     for (int k = 0; k < 4; k++)
         NEAR(st.x[k], x[k], k % 2 ? 1e-9 : 1e-7, "truck state");
+    /* and with a frame force, which both share through kL */
+    steady_opts_t o;
+    steady_opts_default(&o);
+    o.kappa = 1 / (3000 * FT);
+    o.P = 3000;
+    o.has_P = 1;
+    assert_int_equal(steady_solve(&g.v, &o, &st, NULL), FL_OK);
+    assert_int_equal(steady_linear(&g.v, o.kappa, o.P, x), FL_OK);
+    for (int k = 0; k < 4; k++)
+        NEAR(st.x[k], x[k], k % 2 ? 1e-9 : 1e-7, "truck state with P");
+    NEAR(st.st.P, 3000, 0, "frame force used");
     rig_free(&g);
 }
 

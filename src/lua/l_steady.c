@@ -95,8 +95,8 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
     } else {
         /* the branch usually ends in a fold just short of full adhesion */
         if (adh >= STEADY_NEAR_SAT * sat)
-            ADD(": the %s cannot steer %s the friction limit (adhesion use "
-                "%.4g);", axle_word(v), adh >= sat ? "at" : "near", adh);
+            ADD(": the %s cannot steer at the friction limit (adhesion use "
+                "%.4g);", axle_word(v), adh);
         else
             ADD(":");
         if (st->why == STEADY_YAW)
@@ -116,16 +116,13 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
     return lua_tostring(L, -1);
 }
 
-/* A failure that is not about the physics: raise it. */
+/* A failure that is not about the physics (a user callback's error,
+ * Ctrl-C, memory): raise it. */
 static int raise_status(lua_State *L, const char *fn, int status, double R)
 {
-    char num[32];
-    snprintf(num, sizeof num, "%.6g", R);
-    if (status == FL_EINTR)
-        return luaL_error(L, "%s: interrupted at R = %s", fn, num);
-    if (status == FL_ENOMEM)
-        return luaL_error(L, "%s: out of memory", fn);
-    return luaL_error(L, "%s: %s (at R = %s)", fn, fl_strerror(status), num);
+    char where[48];
+    snprintf(where, sizeof where, "at R = %.6g", R);
+    return l_status_error(L, fn, status, where);
 }
 
 static double *new_row(lua_State *L, const vehicle_t *v)
@@ -414,7 +411,8 @@ static int l_steady_limit_radius(lua_State *L)
                         st.adh_max);
     } else {
         push_why(L, v, &lo.solve, &st);
-        lua_pushfstring(L, "%s: even at to = %f: %s", fn, lo.to, lua_tostring(L, -1));
+        lua_pushfstring(L, "%s: %s (this is at 'to'; the limit is larger: raise 'to')",
+                        fn, lua_tostring(L, -1));
     }
     return 2;
 }

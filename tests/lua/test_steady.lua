@@ -141,6 +141,13 @@ T.test("sweep of a flanged truck is continuous", function()
         string.format("jump %.3g > %.3g at R = %g", math.abs(y[k] - y[k - 1]), bound, R[k]))
     end
   end
+  -- a sweep through a change of hand: mirror images (symmetric profile)
+  local cone = flange.truck{ wheelset = wheelset(flange.profile.conical(alpha), cooperrider(0.3)),
+    a = 50, kL = 2e5, kR = 5e7 }
+  local m = flange.sweep(cone, { radius = { 3000 * U.ft, -3000 * U.ft } })
+  for _, k in ipairs{ "y1", "psi1", "y2", "psi2" } do
+    T.near(m[k][2], -m[k][1], 1e-9, "mirror " .. k)
+  end
   -- each row is the steady state of its radius
   local st = flange.steady(tr, { radius = R[50] })
   T.near(y1[50], st.y1, 1e-8, "sweep row = steady")
