@@ -216,4 +216,15 @@ T.test("long simulation ends at the steady state", function()
   for _, k in ipairs{ "psi1", "psi2", "psi3" } do T.near(last[k], st[k], 1e-10, k) end
 end)
 
+T.test("every steady function has a help entry", function()
+  local doc = {}
+  for _, e in ipairs(require "flange.doc.steady") do doc[e.name] = e end
+  T.truthy(doc.steady and doc.steady.kind == "topic", "topic steady")
+  for _, f in ipairs{ "steady", "sweep", "limit_radius" } do
+    local e = doc["flange." .. f]
+    T.truthy(e and e.usage and e.summary and e.text and e.topic == "steady", "help for flange." .. f)
+    T.truthy(type(flange[f]) == "function", "flange." .. f .. " exists")
+  end
+end)
+
 T.done()
