@@ -479,7 +479,7 @@ static int sec_calls(void)
     const char *why = NULL;
     const vehicle_t *v;
     int runs = runs_or(7);
-    double ns_builtin[2] = { NAN, NAN };
+    double ns[4] = { NAN, NAN, NAN, NAN };
 
     if (!profile_eval || !creep_sat || !l_vehicle_check) {
         na("profile evaluation", "ns/call", "the engine is not in this build");
@@ -490,11 +490,14 @@ static int sec_calls(void)
         return 0;
     }
     l_callback_enter(L);
-    /* profile: poly12 in C and the same polynomial in Lua, on the tread */
-    for (int c = 0; c < 2; c++) {
-        static const char *const pn[2] = { "poly12", "lua" };
-        static const char *const fig[2] = { "profile g, g' call: poly deg 12 (C)",
-                                            "profile g, g' call: Lua function" };
+    /* profile: poly12 in C and the same polynomial in Lua, on the tread;
+     * then the cone, whose Lua body is next to nothing: the call's cost */
+    for (int c = 0; c < 4; c++) {
+        static const char *const pn[4] = { "poly12", "lua", "conical", "lua_cone" };
+        static const char *const fig[4] = { "profile g, g' call: poly deg 12 (C)",
+                                            "profile g, g' call: Lua function",
+                                            "profile g, g' call: conical (C)",
+                                            "profile g, g' call: Lua cone" };
         calls_t cx = { 0 };
         double t, spread;
         int st;
@@ -509,12 +512,12 @@ static int sec_calls(void)
             na(fig[c], "ns/call", "%s", fl_strerror(st));
             continue;
         }
-        ns_builtin[c] = 1e9 * t / CALLS;
-        if (c == 0)
-            row(fig[c], ns_builtin[c], "ns/call", runs, spread, NULL);
+        ns[c] = 1e9 * t / CALLS;
+        if (c % 2 == 0)
+            row(fig[c], ns[c], "ns/call", runs, spread, NULL);
         else
-            row(fig[c], ns_builtin[c], "ns/call", runs, spread, "%.1fx the built-in",
-                ns_builtin[1] / ns_builtin[0]);
+            row(fig[c], ns[c], "ns/call", runs, spread, "%.1fx the built-in",
+                ns[c] / ns[c - 1]);
     }
     /* creep law: Cooperrider in C and in Lua, below and near saturation */
     for (int c = 0; c < 2; c++) {
@@ -537,12 +540,12 @@ static int sec_calls(void)
             na(fig[c], "ns/call", "%s", fl_strerror(st));
             continue;
         }
-        ns_builtin[c] = 1e9 * t / CALLS;
+        ns[c] = 1e9 * t / CALLS;
         if (c == 0)
-            row(fig[c], ns_builtin[c], "ns/call", runs, spread, NULL);
+            row(fig[c], ns[c], "ns/call", runs, spread, NULL);
         else
-            row(fig[c], ns_builtin[c], "ns/call", runs, spread, "%.1fx the built-in",
-                ns_builtin[1] / ns_builtin[0]);
+            row(fig[c], ns[c], "ns/call", runs, spread, "%.1fx the built-in",
+                ns[1] / ns[0]);
     }
     lua_close(L);
     L = NULL;

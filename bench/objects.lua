@@ -42,6 +42,9 @@ do
   end)
 end
 
+-- The cone in Lua: what a call costs with next to nothing in the body.
+B.profiles.lua_cone = flange.profile.lua(function(u) return B.alpha * u, B.alpha end)
+
 B.laws = {
   linear = flange.creep.linear{ f = B.f },
   cooperrider = flange.creep.cooperrider{ f = B.f, mu = B.mu },
@@ -63,7 +66,8 @@ do
 end
 
 -- The profile each profile's delta0 and Lua twin refer to.
-local delta0 = { conical = 0, poly12 = B.delta0, table = B.delta0, lua = B.delta0 }
+local delta0 = { conical = 0, poly12 = B.delta0, table = B.delta0, lua = B.delta0,
+                 lua_cone = 0 }
 
 function B.wheelset(profile, law)
   return flange.wheelset{ r = B.r, l = B.l, W = B.W, delta0 = delta0[profile],
