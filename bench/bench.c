@@ -383,7 +383,7 @@ static int sec_rhs(void)
         na("RHS evaluations", "ns/eval", "the engine or integrators are not in this build");
         return 0;
     }
-    if (!(L = open_lua(&why)) || !(trk = lua_track(&why))) {
+    if (!(trk = lua_track(&why))) {
         na("RHS evaluations", "ns/eval", "%s", first_line(why));
         return 0;
     }
@@ -431,8 +431,6 @@ static int sec_rhs(void)
                 1e9 / ns, ns / base[k]);
         }
     }
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -483,10 +481,6 @@ static int sec_calls(void)
 
     if (!profile_eval || !creep_sat || !l_vehicle_check) {
         na("profile evaluation", "ns/call", "the engine is not in this build");
-        return 0;
-    }
-    if (!(L = open_lua(&why))) {
-        na("profile evaluation", "ns/call", "%s", first_line(why));
         return 0;
     }
     l_callback_enter(L);
@@ -547,8 +541,6 @@ static int sec_calls(void)
             row(fig[c], ns[c], "ns/call", runs, spread, "%.1fx the built-in",
                 ns[1] / ns[0]);
     }
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -594,10 +586,6 @@ static int sec_creep(void)
         na("creepage solve", "ns/solve", "the engine is not in this build");
         return 0;
     }
-    if (!(L = open_lua(&why))) {
-        na("creepage solve", "ns/solve", "%s", first_line(why));
-        return 0;
-    }
     for (int w = 0; w < 2; w++) {
         const vehicle_t *v = lua_vehicle("wheelset", "poly12", laws2[w], &why);
         if (!v) {
@@ -641,8 +629,6 @@ static int sec_creep(void)
                     (double)c.iters / SOLVES, adh1, adh2);
             }
     }
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -705,6 +691,26 @@ static const char *lua_run_make(lua_run_t *r, const char *chunk)
     }
     r->ref = luaL_ref(L, LUA_REGISTRYINDEX);
     return NULL;
+}
+
+/* Make a run from chunk and time it: the median seconds, or NAN after
+ * printing the n/a row for fig (the chunk failed to load or to run). */
+static double time_lua(lua_run_t *r, const char *fig, const char *chunk, int runs,
+                       double *spread)
+{
+    const char *why = lua_run_make(r, chunk);
+    double t;
+    int st;
+    if (why) {
+        na(fig, "s", "%s", why);
+        return NAN;
+    }
+    t = time_runs(lua_run_once, r, runs, spread, &st, WALL);
+    if (st) {
+        na(fig, "s", "%s", r->err);
+        return NAN;
+    }
+    return t;
 }
 
 /* Peak resident memory in MB of a child `$FLANGE [-o dir] -e chunk`: the
@@ -787,13 +793,9 @@ static int sec_run(void)
     const char *why = NULL;
     lua_run_t r;
     char chunk[1024], err[400];
-    double t, spread, steps, evals, diff_rk4 = NAN;
-    int runs = runs_or(5), st;
+    double t, spread;
+    int runs = runs_or(5);
 
-    if (!(L = open_lua(&why))) {
-        na("one-mile curve entry, RK4 step 1 in", "s", "%s", first_line(why));
-        return 0;
-    }
     /* the reference: rk8pd at rtol 1e-12, kept as B.ref (outputs every 12 in) */
     why = lua_eval("local veh = B.truck('poly12', 'cooperrider'); local trk = B.track(); "
                    "B.veh, B.trk = veh, trk; "
@@ -813,41 +815,26 @@ static int sec_run(void)
         lua_pop(L, 1);
 
     /* RK4, step 1 in, one row per step (simulate's default every = step) */
-    if ((why = lua_run_make(&r, "return function() "
-                            "local res = flange.simulate(B.veh, B.trk, {step = 1}); "
-                            "local i = res:info(); return i.steps, i.evals, #res end"))) {
-        na("one-mile curve entry, truck, RK4 step 1 in: wall time", "s", "%s", why);
-    } else {
-        t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL);
-        if (st) {
-            na("one-mile curve entry, truck, RK4 step 1 in: wall time", "s", "%s", r.err);
-        } else {
-            steps = r.steps;
-            evals = r.evals;
-            row("one-mile curve entry, truck, RK4 step 1 in: wall time", t, "s", runs, spread,
-                "poly deg 12 + Cooperrider; %.0f steps, %.0f evals, %.0f rows; %.0f ns/eval",
-                steps, evals, r.extra, 1e9 * t / evals);
-            row("one-mile curve entry, RK4: steps per second", steps / t, "steps/s", runs,
-                spread, NULL);
-        }
+    t = time_lua(&r, "one-mile curve entry, truck, RK4 step 1 in: wall time",
+                 "return function() local res = flange.simulate(B.veh, B.trk, {step = 1}); "
+                 "local i = res:info(); return i.steps, i.evals, #res end", runs, &spread);
+    if (isfinite(t)) {
+        row("one-mile curve entry, truck, RK4 step 1 in: wall time", t, "s", runs, spread,
+            "poly deg 12 + Cooperrider; %.0f steps, %.0f evals, %.0f rows; %.0f ns/eval",
+            r.steps, r.evals, r.extra, 1e9 * t / r.evals);
+        row("one-mile curve entry, RK4: steps per second", r.steps / t, "steps/s", runs,
+            spread, NULL);
     }
     /* the same with outputs every 12 in, and its accuracy */
-    if ((why = lua_run_make(&r, "return function() "
-                            "local res = flange.simulate(B.veh, B.trk, {step = 1, every = 12}); "
-                            "local i = res:info(); "
-                            "return i.steps, i.evals, B.ref and B.maxdiff(res) end"))) {
-        na("one-mile curve entry, RK4 step 1 in, every 12 in: wall time", "s", "%s", why);
-    } else {
-        t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL);
-        if (st) {
-            na("one-mile curve entry, RK4 step 1 in, every 12 in: wall time", "s", "%s", r.err);
-        } else {
-            diff_rk4 = r.extra;
-            row("one-mile curve entry, RK4 step 1 in, every 12 in: wall time", t, "s", runs,
-                spread, "5281 rows; largest |y| difference from the reference %.2g in",
-                diff_rk4);
-        }
-    }
+    t = time_lua(&r, "one-mile curve entry, RK4 step 1 in, every 12 in: wall time",
+                 "return function() "
+                 "local res = flange.simulate(B.veh, B.trk, {step = 1, every = 12}); "
+                 "local i = res:info(); return i.steps, i.evals, B.ref and B.maxdiff(res) end",
+                 runs, &spread);
+    if (isfinite(t))
+        row("one-mile curve entry, RK4 step 1 in, every 12 in: wall time", t, "s", runs,
+            spread, "5281 rows; largest |y| difference from the reference %.2g in", r.extra);
+
     /* streaming the rows to a file instead (outdir puts it in tmpdir) */
     runs = runs_or(3);
     if (!make_tmpdir()) {
@@ -857,14 +844,11 @@ static int sec_run(void)
         snprintf(chunk, sizeof chunk, "flange.config.outdir = '%s'; return function() "
                  "local res = flange.simulate(B.veh, B.trk, {step = 1, write = 'rows.csv'}); "
                  "local i = res:info(); return i.steps, i.evals, #res end", tmpdir);
-        if ((why = lua_run_make(&r, chunk))) {
-            na("one-mile curve entry, RK4, write = file: wall time", "s", "%s", why);
-        } else if (t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL), st) {
-            na("one-mile curve entry, RK4, write = file: wall time", "s", "%s", r.err);
-        } else {
+        t = time_lua(&r, "one-mile curve entry, RK4, write = file: wall time", chunk, runs,
+                     &spread);
+        if (isfinite(t))
             row("one-mile curve entry, RK4, write = file: wall time", t, "s", runs, spread,
                 "every = 1: %.0f rows x 62 columns streamed as CSV", r.extra);
-        }
         lua_eval("flange.config.outdir = nil; return true");
         lua_pop(L, 1);
         remove_file("rows.csv");
@@ -910,30 +894,22 @@ static int sec_run(void)
 
     /* rk8pd at rtol 1e-8 */
     runs = runs_or(5);
-    if ((why = lua_run_make(&r, "return function() "
-                            "local res = flange.simulate(B.veh, B.trk, {method = 'rk8pd', "
-                            "rtol = 1e-8, every = 12}); local i = res:info(); "
-                            "return i.steps, i.evals, B.ref and B.maxdiff(res) end"))) {
-        na("one-mile curve entry, rk8pd rtol 1e-8: wall time", "s", "%s", why);
-    } else {
-        t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL);
-        if (st) {
-            na("one-mile curve entry, rk8pd rtol 1e-8: wall time", "s", "%s", r.err);
-        } else {
-            row("one-mile curve entry, rk8pd rtol 1e-8: wall time", t, "s", runs, spread,
-                "%.0f steps; every = 12 in", r.steps);
-            row("one-mile curve entry, rk8pd rtol 1e-8: evaluations", r.evals, "evals", 1,
-                NAN, NULL);
-            if (isfinite(r.extra))
-                row("one-mile curve entry, rk8pd rtol 1e-8: largest difference", r.extra,
-                    "in", 1, NAN, "max |y1|, |y2| difference from rk8pd rtol 1e-12");
-            else
-                na("one-mile curve entry, rk8pd rtol 1e-8: largest difference", "in",
-                   "no reference run");
-        }
+    t = time_lua(&r, "one-mile curve entry, rk8pd rtol 1e-8: wall time",
+                 "return function() local res = flange.simulate(B.veh, B.trk, "
+                 "{method = 'rk8pd', rtol = 1e-8, every = 12}); local i = res:info(); "
+                 "return i.steps, i.evals, B.ref and B.maxdiff(res) end", runs, &spread);
+    if (isfinite(t)) {
+        row("one-mile curve entry, rk8pd rtol 1e-8: wall time", t, "s", runs, spread,
+            "%.0f steps; every = 12 in", r.steps);
+        row("one-mile curve entry, rk8pd rtol 1e-8: evaluations", r.evals, "evals", 1,
+            NAN, NULL);
+        if (isfinite(r.extra))
+            row("one-mile curve entry, rk8pd rtol 1e-8: largest difference", r.extra,
+                "in", 1, NAN, "max |y1|, |y2| difference from rk8pd rtol 1e-12");
+        else
+            na("one-mile curve entry, rk8pd rtol 1e-8: largest difference", "in",
+               "no reference run");
     }
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -941,33 +917,20 @@ static int sec_run(void)
 
 static int sec_sweep(void)
 {
-    const char *why = NULL;
     lua_run_t r;
     double t, spread;
-    int runs = runs_or(5), st;
+    int runs = runs_or(5);
     const char *fig = "steady sweep, truck, 1000 radii: wall time";
 
-    if (!(L = open_lua(&why))) {
-        na(fig, "s", "%s", first_line(why));
-        return 0;
-    }
-    why = lua_run_make(&r, "if not flange.sweep then error('no flange.sweep in this build', 0) end "
-                       "local veh, R = B.truck('poly12', 'cooperrider'), B.radii(1000) "
-                       "return function() "
-                       "local res = flange.sweep(veh, {radius = R}); "
-                       "local n = 0; for _, f in ipairs(res.found) do n = n + f end "
-                       "return #res, 0, n end");
-    if (why) {
-        na(fig, "s", "%s", why);
-    } else if (t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL), st) {
-        na(fig, "s", "%s", r.err);
-    } else {
+    t = time_lua(&r, fig, "if not flange.sweep then error('no flange.sweep in this build', 0) end "
+                 "local veh, R = B.truck('poly12', 'cooperrider'), B.radii(1000) "
+                 "return function() local res = flange.sweep(veh, {radius = R}); "
+                 "local n = 0; for _, f in ipairs(res.found) do n = n + f end "
+                 "return #res, 0, n end", runs, &spread);
+    if (isfinite(t))
         row(fig, t, "s", runs, spread,
             "poly deg 12 + Cooperrider, R = 20000 .. 300 ft; %.0f of %.0f found; %.1f us/radius",
             r.extra, r.steps, 1e6 * t / r.steps);
-    }
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -975,17 +938,12 @@ static int sec_sweep(void)
 
 static int sec_plot(void)
 {
-    const char *why = NULL;
     lua_run_t r;
     char chunk[1024];
     double t, spread;
-    int runs = runs_or(3), st;
+    int runs = runs_or(3);
     const char *fig = "plot of 100 000 points to PNG: wall time";
 
-    if (!(L = open_lua(&why))) {
-        na(fig, "s", "%s", first_line(why));
-        return 0;
-    }
     if (!make_tmpdir()) {
         na(fig, "s", "cannot make a temporary directory: %s", strerror(errno));
         return 0;
@@ -999,18 +957,11 @@ static int sec_plot(void)
              "flange.plot{ {x = x, y = y, title = 'y'}, title = 'bench', output = out }; "
              "local f = assert(io.open(out, 'rb')); local n = f:seek('end'); f:close(); "
              "return 0, 0, n end", tmpdir);
-    if ((why = lua_run_make(&r, chunk))) {
-        na(fig, "s", "%s", why);
-    } else if (t = time_runs(lua_run_once, &r, runs, &spread, &st, WALL), st) {
-        na(fig, "s", "%s", r.err);
-    } else {
+    if (isfinite(t = time_lua(&r, fig, chunk, runs, &spread)))
         row(fig, t, "s", runs, spread, "flange.plot through gnuplot (pngcairo); %.0f kB",
             r.extra / 1024);
-    }
     remove_file("plot.png");
     rmdir(tmpdir);
-    lua_close(L);
-    L = NULL;
     return 0;
 }
 
@@ -1081,18 +1032,34 @@ static int sec_csv(void)
 
 /* ---- main ---------------------------------------------------------------- */
 
+/* Sections that build objects in Lua get a fresh state in L (closed after
+ * them); when that fails, one n/a row with `figure` and `unit` says why. */
 static const struct section {
     const char *name;
     int (*run)(void);
+    int lua;
+    const char *figure, *unit;
 } sections[] = {
-    { "rhs", sec_rhs },
-    { "calls", sec_calls },
-    { "creep", sec_creep },
-    { "run", sec_run },
-    { "sweep", sec_sweep },
-    { "plot", sec_plot },
-    { "csv", sec_csv },
+    { "rhs", sec_rhs, 1, "RHS evaluations", "ns/eval" },
+    { "calls", sec_calls, 1, "profile and creep law calls", "ns/call" },
+    { "creep", sec_creep, 1, "creepage solve", "ns/solve" },
+    { "run", sec_run, 1, "one-mile curve entry", "s" },
+    { "sweep", sec_sweep, 1, "steady sweep, truck, 1000 radii: wall time", "s" },
+    { "plot", sec_plot, 1, "plot of 100 000 points to PNG: wall time", "s" },
+    { "csv", sec_csv, 0, NULL, NULL },
 };
+
+static void run_section(const struct section *sec)
+{
+    const char *why = NULL;
+    if (sec->lua && !(L = open_lua(&why))) {
+        na(sec->figure, sec->unit, "%s", first_line(why));
+        return;
+    }
+    sec->run();
+    if (L) lua_close(L);
+    L = NULL;
+}
 #define NSECTIONS (sizeof sections / sizeof sections[0])
 
 static int usage(const char *prog)
@@ -1130,7 +1097,7 @@ int main(int argc, char **argv)
         int on = nwant == 0;
         for (size_t j = 0; j < nwant; j++)
             if (strcmp(want[j], sections[k].name) == 0) on = 1;
-        if (on) sections[k].run();
+        if (on) run_section(&sections[k]);
     }
     for (size_t j = 0; j < nwant; j++) {
         size_t k = 0;

@@ -15,21 +15,19 @@ B.alpha = 0.05
 B.a, B.kL, B.kR = 35, 2e5, 5e7
 B.radius = 1000 * U.ft           -- the curve of the curve-entry run
 
-local s1002 = flange.profile.load(flange.data("s1002-wheel-analytic.csv"),
-                                  { scale = U.mm, flip = true })
-B.delta0 = flange.profile.neutral(s1002, { clearance = 0.3 })
+B.profiles = { conical = flange.profile.conical(B.alpha) }
+B.missing = {}   -- profile name -> why it could not be made
 
-B.profiles = {
-  conical = flange.profile.conical(B.alpha),
-  poly12 = (flange.profile.fit(s1002, 12, { from = -35 * U.mm, to = 38 * U.mm })),
-  table = s1002,
-}
-
--- The degree-12 polynomial again, evaluated in Lua by the same Horner
--- recurrence as the C code, so that runs with it follow the same states.
-do
-  local p = B.profiles.poly12
-  local c, u0, h = p:coeffs()
+-- S1002 as a table and as a degree-12 fit, with its Lua twin: the same
+-- polynomial by the same Horner recurrence as the C code, so that runs
+-- with it follow the same states.
+local ok, why = pcall(function()
+  local s1002 = flange.profile.load(flange.data("s1002-wheel-analytic.csv"),
+                                    { scale = U.mm, flip = true })
+  B.delta0 = flange.profile.neutral(s1002, { clearance = 0.3 })
+  B.profiles.table = s1002
+  B.profiles.poly12 = (flange.profile.fit(s1002, 12, { from = -35 * U.mm, to = 38 * U.mm }))
+  local c, u0, h = B.profiles.poly12:coeffs()
   local n = #c
   B.profiles.lua = flange.profile.lua(function(u)
     local x = (u - u0) / h
@@ -40,6 +38,12 @@ do
     end
     return v, d / h
   end)
+end)
+if not ok then
+  for _, name in ipairs{ "table", "poly12", "lua" } do
+    B.profiles[name] = nil
+    B.missing[name] = "S1002 profiles: " .. tostring(why)
+  end
 end
 
 -- The cone in Lua: what a call costs with next to nothing in the body.
@@ -65,12 +69,17 @@ do
   end)
 end
 
--- The profile each profile's delta0 and Lua twin refer to.
-local delta0 = { conical = 0, poly12 = B.delta0, table = B.delta0, lua = B.delta0,
-                 lua_cone = 0 }
+-- The neutral point that goes with each profile.
+local function delta0(profile)
+  if profile == "conical" or profile == "lua_cone" then return 0 end
+  return B.delta0
+end
 
 function B.wheelset(profile, law)
-  return flange.wheelset{ r = B.r, l = B.l, W = B.W, delta0 = delta0[profile],
+  if not B.profiles[profile] then
+    error(B.missing[profile] or ("no profile '" .. profile .. "'"), 0)
+  end
+  return flange.wheelset{ r = B.r, l = B.l, W = B.W, delta0 = delta0(profile),
                           profile = B.profiles[profile], creep = B.laws[law] }
 end
 
