@@ -259,7 +259,8 @@ static int l_steady_sweep(lua_State *L)
     const char *param;
     lua_Integer count;
     double fixed_R = NAN, init[4], prev_x[4], prev_kappa = NAN, *row, *out;
-    int have_prev = 0;
+    double front_x[4], front_kappa = NAN;   /* farthest state beyond prev */
+    int have_prev = 0, have_front = 0;
     steady_opts_t so;
     steady_t st;
     result_t **buf;
@@ -318,7 +319,14 @@ static int l_steady_sweep(lua_State *L)
                               "but a %s for the first value", fn, axle_word(v),
                               param, value, axle_word(v1));
         so.kappa = 1 / R;
-        if (have_prev) {
+        so.min_step = 0;
+        if (have_front && (so.kappa - front_kappa) * (front_kappa - prev_kappa) > 0) {
+            /* beyond where the branch was last seen to end: from there,
+             * and only a coarse look (that end is known already) */
+            so.init = front_x;
+            so.init_kappa = front_kappa;
+            so.min_step = 1e-3;
+        } else if (have_prev) {
             /* continuation: from the neighbour's state (and, along the
              * radii, from the neighbour's curve) */
             so.init = prev_x;
@@ -337,7 +345,16 @@ static int l_steady_sweep(lua_State *L)
             memcpy(prev_x, st.x, sizeof prev_x);
             prev_kappa = st.kappa;
             have_prev = 1;
+            have_front = 0;
         } else if (status == FL_ENOSTEADY) {
+            if (by_radius && have_prev && st.kappa_reached == st.kappa_reached &&
+                (st.kappa_reached - prev_kappa) * (so.kappa - prev_kappa) > 0 &&
+                (!have_front || fabs(st.kappa_reached - prev_kappa) >
+                                fabs(front_kappa - prev_kappa))) {
+                memcpy(front_x, st.x_reached, sizeof front_x);
+                front_kappa = st.kappa_reached;
+                have_front = 1;
+            }
             if (lua_isnil(L, MSG)) {
                 const char *why = push_why(L, v, &so, &st);
                 if (!by_radius) {
@@ -402,7 +419,10 @@ static int l_steady_limit_radius(lua_State *L)
     }
     if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
     lua_pushnil(L);
-    if (why == 2) {
+    if (why == 3) {
+        lua_pushfstring(L, "%s: the steady state at the limit R = %f could not be "
+                        "found again", fn, R);
+    } else if (why == 2) {
         lua_pushfstring(L, "%s: steady without saturation down to from = %f; "
                         "the limit is smaller (lower 'from')", fn, lo.from);
     } else if (st.why == STEADY_FOUND) {

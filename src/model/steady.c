@@ -14,12 +14,17 @@
 
 #define NMAX 4
 #define PENALTY 1e6          /* residual reported for a state the model rejects */
-#define MAXIT_DIRECT 100     /* root-finder iterations of one solve */
-#define MAXIT_PATH 30        /* ... of a continuation step (a close guess) */
+#define MAXIT_DIRECT 300     /* root-finder iterations of one solve */
+#define MAXIT_PATH 50       /* ... of a continuation step (a close guess) */
+#define PROGRESS_ITERS 5    /* ... while the residual falls 10% per this many */
 #define FD_REL 1e-7          /* forward-difference step, relative */
-#define PATH_MIN_STEP 1e-4   /* smallest continuation step in ln(kappa) */
+#define PATH_MIN_STEP 1e-6   /* smallest continuation step in ln(kappa) (default) */
 #define PATH_Y_SMALL 1e-3    /* start of a path: linear |y| <= this * l */
 #define PATH_U_SMALL 0.05    /* ... and linear creep force <= this * mu N */
+/* A corrector that moves farther than half the predicted step plus this
+ * (y/l or psi; near a fold the state itself is no better known) has
+ * jumped to another branch. */
+#define PATH_JUMP_FLOOR 1e-6
 
 void steady_opts_default(steady_opts_t *o)
 {
@@ -247,13 +252,18 @@ static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
             a->psi = psi_absmax(x0, c->n);
             return FL_ENOSTEADY;
         }
-        for (int it = 0; it < maxit; it++) {
+        /* Near full adhesion the saturating law flattens and the
+         * iteration slows to a linear rate: go on while it progresses
+         * (by 10% in every PROGRESS_ITERS), up to maxit. */
+        double best = res;
+        for (int it = 0, since = 0; it < maxit && since < PROGRESS_ITERS; it++) {
             if (c->interrupt && *c->interrupt) return FL_EINTR;
             status = gsl_multiroot_fdfsolver_iterate(s);
             c->iters++;
             if (c->hard) return c->hard;
             res = resid_norm(s->f->data, c->n);
             if (status != GSL_SUCCESS || res <= 1e-3 * tol) break;
+            if (res < 0.9 * best) { best = res; since = 0; } else since++;
         }
         memcpy(a->x, s->x->data, c->n * sizeof *x0);
     }
@@ -282,58 +292,132 @@ static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
 
 /* ---- continuation in curvature --------------------------------------- */
 
-/* The path from (kA, PA) with steady state xA to (kB, PB): in ln(kappa)
- * when both curvatures have one sign, else linear in kappa.  The step at
- * most doubles the curvature, halves on failure and ends the path below
- * PATH_MIN_STEP.  Returns FL_OK with xB, FL_ENOSTEADY with out's fail_*
- * fields, or a hard status. */
-static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol,
+/* A path from (kA, PA) to (kB, PB), tau in [0, 1]: in ln(kappa) when both
+ * curvatures have one sign, else linear in kappa; P linear in tau. */
+typedef struct curve_path {
+    int logmode;
+    double kA, kB, PA, PB, L;
+} curve_path_t;
+
+static void path_at_raw(const curve_path_t *p, double tau, double *k, double *P)
+{
+    *k = p->logmode ? p->kA * exp(tau * p->L) : p->kA + tau * (p->kB - p->kA);
+    *P = p->PA + tau * (p->PB - p->PA);
+}
+
+/* (the end exactly at tau = 1) */
+static void path_at(const curve_path_t *p, double tau, double *k, double *P)
+{
+    if (tau >= 1) {
+        *k = p->kB;
+        *P = p->PB;
+        return;
+    }
+    path_at_raw(p, tau, k, P);
+}
+
+/* Distance between states: lateral displacements in units of l, yaws in
+ * radians (both creepage-like). */
+static double state_dist(const ctx_t *c, const double *x1, const double *x2)
+{
+    double d = 0;
+    for (size_t k = 0; k < c->n; k++) {
+        double scale = (k % 2 == 0) ? axle_l(&c->vs, k / 2) : 1;
+        d = fmax(d, fabs(x1[k] - x2[k]) / scale);
+    }
+    return d;
+}
+
+/* The tangent dx/dtau of the path at the steady state x (curve at tau):
+ * J dx/dtau = -dF/dtau, both by differences.  FL_OK, FL_ENOSTEADY when J
+ * is singular (a fold) or a difference cannot be formed, or a hard status.
+ * Leaves the curve set at tau. */
+static int path_tangent(ctx_t *c, const curve_path_t *p, double tau,
+                        const double *x, double *t)
+{
+    double f0[NMAX], f1[NMAX], Jd[NMAX * NMAX], k, P, dtau;
+    size_t pdata[NMAX];
+    gsl_permutation perm = { c->n, pdata };
+    gsl_matrix_view J = gsl_matrix_view_array(Jd, c->n, c->n);
+    gsl_vector_view tv = gsl_vector_view_array(t, c->n);
+    gsl_vector_view fv = gsl_vector_view_array(f1, c->n);
+    int status, sign;
+
+    /* a difference that changes the curvature by 1e-6 of itself (or of
+     * the path's span), however short the path */
+    dtau = p->logmode ? 1e-6 / fmax(fabs(p->L), DBL_MIN) : 1e-6;
+    path_at_raw(p, tau + dtau, &k, &P);
+    if ((status = set_curve(c, k, P)) != FL_OK) return status;
+    status = rates(c, &c->vs, x, f1, &c->st);
+    path_at(p, tau, &k, &P);
+    if (status == FL_OK) status = set_curve(c, k, P);
+    if (status == FL_OK) status = rates(c, &c->vs, x, f0, &c->st);
+    if (status != FL_OK) {
+        if (status == FL_ENOMEM || !is_domain_error(status)) return status;
+        return FL_ENOSTEADY;
+    }
+    c->hard = FL_OK;
+    if (jacobian(c, x, f0, &J.matrix) != GSL_SUCCESS)
+        return c->hard ? c->hard : FL_ENOSTEADY;
+    for (size_t i = 0; i < c->n; i++) f1[i] = -(f1[i] - f0[i]) / dtau;
+    if (gsl_linalg_LU_decomp(&J.matrix, &perm, &sign) != GSL_SUCCESS ||
+        gsl_linalg_LU_solve(&J.matrix, &perm, &fv.vector, &tv.vector) != GSL_SUCCESS)
+        return FL_ENOSTEADY;
+    for (size_t i = 0; i < c->n; i++)
+        if (!isfinite(t[i])) return FL_ENOSTEADY;
+    return FL_OK;
+}
+
+/* Follow the steady state xA of (kA, PA) to (kB, PB): Euler predictor
+ * along the tangent, the hybrid method as corrector.  The step at most
+ * doubles the curvature; it is halved when the corrector fails or lands
+ * farther from the prediction than half the predicted move (a jump to
+ * another branch; PATH_JUMP_FLOOR), and the path ends below PATH_MIN_STEP.  Returns FL_OK
+ * with xB, FL_ENOSTEADY with out's fail_* fields, or a hard status. */
+static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol, double minstep,
                 double kA, double PA, const double *xA,
                 double kB, double PB, double *xB, steady_t *out)
 {
-    int logmode = kA != 0 && kB != 0 && (kA > 0) == (kB > 0);
-    double L = logmode ? log(kB / kA) : 0;
-    double dmax = 0.25, dmin = PATH_MIN_STEP;
-    double x[NMAX], xprev[NMAX], xpred[NMAX];
-    double tau = 0, tauprev = 0, dtau;
-    int have_prev = 0;
+    curve_path_t p = { kA != 0 && kB != 0 && (kA > 0) == (kB > 0), kA, kB, PA, PB, 0 };
+    double dmax = 0.25, dmin = minstep;
+    double x[NMAX], t[NMAX], xpred[NMAX];
+    double tau = 0, dtau;
+    int have_t = 0;
     attempt_t a;
 
-    if (logmode) {
-        dmax = fabs(L) > log(2.0) ? log(2.0) / fabs(L) : 1;
-        dmin = fmin(0.5, PATH_MIN_STEP / fmax(fabs(L), DBL_MIN));
+    if (p.logmode) {
+        p.L = log(kB / kA);
+        dmax = fabs(p.L) > log(2.0) ? log(2.0) / fabs(p.L) : 1;
+        dmin = fmin(0.5, minstep / fmax(fabs(p.L), DBL_MIN));
     }
     memcpy(x, xA, c->n * sizeof *x);
     out->kappa_reached = kA;
     dtau = dmax;
     while (tau < 1) {
-        double tn = fmin(1, tau + dtau);
-        double kn = logmode ? kA * exp(tn * L) : kA + tn * (kB - kA);
-        double Pn = PA + tn * (PB - PA);
-        double kc = logmode ? kA * exp(tau * L) : kA + tau * (kB - kA);
+        double tn = fmin(1, tau + dtau), kn, Pn, dp;
         int status;
 
-        if (tn == 1) kn = kB;
-        if (have_prev) {
-            for (size_t k = 0; k < c->n; k++)
-                xpred[k] = x[k] + (x[k] - xprev[k]) * (tn - tau) / (tau - tauprev);
-        } else {
-            /* in the linear range the state grows with the curvature */
-            double g = (logmode && PA == PB) ? kn / kc : 1;
-            for (size_t k = 0; k < c->n; k++) xpred[k] = x[k] * g;
+        if (!have_t) {
+            status = path_tangent(c, &p, tau, x, t);
+            if (status == FL_ENOSTEADY) memset(t, 0, sizeof t);  /* no predictor */
+            else if (status != FL_OK) return status;
+            have_t = 1;
         }
-        status = set_curve(c, kn, Pn);
-        if (status != FL_OK) return status;
+        for (size_t k = 0; k < c->n; k++) xpred[k] = x[k] + t[k] * (tn - tau);
+        dp = state_dist(c, xpred, x);
+        path_at(&p, tn, &kn, &Pn);
+        if ((status = set_curve(c, kn, Pn)) != FL_OK) return status;
         out->nsteps++;
         status = solve_once(c, s, xpred, tol, MAXIT_PATH, &a);
-        if (status == FL_ENOSTEADY && have_prev)
-            status = solve_once(c, s, x, tol, MAXIT_PATH, &a);  /* without the predictor */
+        if (status == FL_OK && dp > 0 && state_dist(c, a.x, xpred) > 0.5 * dp + PATH_JUMP_FLOOR) {
+            /* landed on another branch: record it as a failed step */
+            status = FL_ENOSTEADY;
+            a.why = STEADY_NOCONV;
+        }
         if (status == FL_OK) {
-            memcpy(xprev, x, c->n * sizeof *x);
             memcpy(x, a.x, c->n * sizeof *x);
-            tauprev = tau;
             tau = tn;
-            have_prev = 1;
+            have_t = 0;
             out->kappa_reached = kn;
             out->reached_adh = a.adh;
             dtau = fmin(2 * dtau, dmax);
@@ -347,7 +431,10 @@ static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol,
         out->fail_adh = a.adh;
         out->fail_residual = a.residual;
         dtau /= 2;
-        if (dtau < dmin) return FL_ENOSTEADY;
+        if (dtau < dmin) {
+            memcpy(out->x_reached, x, c->n * sizeof *x);
+            return FL_ENOSTEADY;
+        }
     }
     memcpy(xB, x, c->n * sizeof *x);
     return FL_OK;
@@ -545,6 +632,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
     ctx_t c;
     gsl_multiroot_fdfsolver *s = NULL;
     double tol = o->tol > 0 ? o->tol : STEADY_TOL_DEFAULT;
+    double minstep = o->min_step > 0 ? o->min_step : PATH_MIN_STEP;
     double P = o->has_P ? o->P : v->P;
     double x[NMAX], xl[NMAX];
     attempt_t a;
@@ -567,7 +655,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
 
     if (o->init && isfinite(o->init_kappa)) {
         /* a steady state of a neighbouring curve: continue from it */
-        status = path(&c, s, tol, o->init_kappa, P, o->init, o->kappa, P, x, out);
+        status = path(&c, s, tol, minstep, o->init_kappa, P, o->init, o->kappa, P, x, out);
         if (status == FL_OK) goto found;
         goto done;
     }
@@ -628,7 +716,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
         }
         if (status != FL_OK) goto done;
         if (t0 < 1) {
-            status = path(&c, s, tol, t0 * o->kappa, t0 * P, a.x,
+            status = path(&c, s, tol, minstep, t0 * o->kappa, t0 * P, a.x,
                           o->kappa, P, x, out);
             if (status != FL_OK) goto done;
         } else {
@@ -648,27 +736,45 @@ done:
 
 /* ---- limiting radius ----------------------------------------------------- */
 
-static int good(int status, const steady_t *st)
-{
-    return status == FL_OK && !st->saturated;
-}
+/* The good end of the bracket: a steady state without saturation. */
+typedef struct good_state { double R, kappa, x[NMAX]; } good_t;
 
-/* One solve at radius R, continued from the steady state `from`. */
-static int limit_solve(const vehicle_t *v, steady_opts_t *so, double R,
-                       const steady_t *from, steady_t *cur)
+/* One solve at radius R, continued from g.  Returns FL_OK when the state
+ * there is good, FL_ENOSTEADY when not (saturated or none), else a hard
+ * status.  A failed path may still have got closer: if the farthest state
+ * it reached is unsaturated and beyond g, g moves there. */
+static int limit_try(const vehicle_t *v, steady_opts_t *so, double R,
+                     good_t *g, steady_t *cur)
 {
+    double sat = steady_sat_threshold(v, so->sat);
+    int status;
     so->kappa = 1 / R;
-    so->init = from ? from->x : NULL;
-    so->init_kappa = from ? from->kappa : NAN;
-    return steady_solve(v, so, cur, NULL);
+    so->init = g->x;
+    so->init_kappa = g->kappa;
+    status = steady_solve(v, so, cur, NULL);
+    if (status == FL_OK && !cur->saturated) {
+        g->R = R;
+        g->kappa = cur->kappa;
+        memcpy(g->x, cur->x, sizeof g->x);
+        return FL_OK;
+    }
+    if (status != FL_OK && status != FL_ENOSTEADY) return status;
+    if (status == FL_ENOSTEADY && isfinite(cur->kappa_reached) &&
+        cur->reached_adh < sat && fabs(cur->kappa_reached) > fabs(g->kappa)) {
+        g->R = 1 / cur->kappa_reached;
+        g->kappa = cur->kappa_reached;
+        memcpy(g->x, cur->x_reached, sizeof g->x);
+    }
+    return FL_ENOSTEADY;
 }
 
 int steady_limit_radius(const vehicle_t *v, const steady_limit_opts_t *o,
                         double *R, steady_t *out, double *row, int *why_limit)
 {
     steady_opts_t so = o->solve;
-    steady_t cur, best;
-    double Rgood, Rbad, step = o->step > 1 ? o->step : 2.0;
+    steady_t cur;
+    good_t g;
+    double Rbad = 0, step = o->step > 1 ? o->step : 2.0;
     double rtol = o->rtol > 0 ? o->rtol : 1e-4;
     vehicle_t vp = *v;
     int status;
@@ -677,41 +783,42 @@ int steady_limit_radius(const vehicle_t *v, const steady_limit_opts_t *o,
     if (!(o->from > 0) || !(o->to > o->from) || !isfinite(o->to)) return FL_EINVAL;
     so.linear = 0;
     vp.P = so.has_P ? so.P : v->P;
-    status = limit_solve(v, &so, o->to, NULL, &cur);
-    if (status != FL_OK && status != FL_ENOSTEADY) return status;
-    *out = cur;
+    so.kappa = 1 / o->to;
+    so.init = NULL;
+    so.init_kappa = NAN;
+    status = steady_solve(v, &so, out, row);
     *R = o->to;
-    if (!good(status, &cur)) {
+    if (status != FL_OK && status != FL_ENOSTEADY) return status;
+    if (status != FL_OK || out->saturated) {
         *why_limit = 1;
-        if (status == FL_OK && row) vehicle_channels_fill(&vp, &cur.st, row);
         return FL_ENOSTEADY;
     }
-    best = cur;
-    Rgood = o->to;
+    g.R = o->to;
+    g.kappa = out->kappa;
+    memcpy(g.x, out->x, sizeof g.x);
     /* down from `to` with continuation, until the first failure */
     for (;;) {
-        double Rn = fmax(Rgood / step, o->from);
-        status = limit_solve(v, &so, Rn, &best, &cur);
-        if (status != FL_OK && status != FL_ENOSTEADY) return status;
-        if (!good(status, &cur)) { Rbad = Rn; break; }
-        best = cur;
-        Rgood = Rn;
+        double Rn = fmax(g.R / step, o->from);
+        status = limit_try(v, &so, Rn, &g, &cur);
+        if (status == FL_ENOSTEADY) { Rbad = Rn; break; }
+        if (status != FL_OK) return status;
         if (Rn <= o->from) { *why_limit = 2; break; }
     }
-    /* bisection in ln R, each solve continued from the nearest good state */
-    while (!*why_limit && Rgood / Rbad - 1 > rtol) {
-        double Rm = sqrt(Rgood * Rbad);
-        status = limit_solve(v, &so, Rm, &best, &cur);
-        if (status != FL_OK && status != FL_ENOSTEADY) return status;
-        if (good(status, &cur)) {
-            best = cur;
-            Rgood = Rm;
-        } else {
-            Rbad = Rm;
-        }
+    /* bisection in ln R, each solve continued from the good end */
+    while (!*why_limit && g.R / Rbad - 1 > rtol) {
+        double Rm = sqrt(g.R * Rbad);
+        status = limit_try(v, &so, Rm, &g, &cur);
+        if (status == FL_ENOSTEADY) Rbad = Rm;
+        else if (status != FL_OK) return status;
     }
-    *R = Rgood;
-    *out = best;
-    if (row) vehicle_channels_fill(&vp, &best.st, row);
+    /* the good end's full state (a continuation of length zero) */
+    *R = g.R;
+    so.kappa = g.kappa;
+    so.init = g.x;
+    so.init_kappa = NAN;
+    status = steady_solve(v, &so, out, NULL);
+    if (status == FL_ENOSTEADY) *why_limit = 3;
+    if (status != FL_OK) return status;
+    if (row) vehicle_channels_fill(&vp, &out->st, row);
     return *why_limit ? FL_ENOSTEADY : FL_OK;
 }

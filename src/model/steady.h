@@ -44,6 +44,8 @@ typedef struct steady_opts {
     double tol;            /* accepted residual; <= 0: STEADY_TOL_DEFAULT */
     double sat;            /* adhesion use counted as saturated; <= 0: the
                               law's default (STEADY_SAT_EXACT / _ASYMPT) */
+    double min_step;       /* continuation: smallest step in ln(kappa)
+                              before giving up; <= 0: 1e-6 */
     volatile sig_atomic_t *interrupt;   /* polled; FL_EINTR */
 } steady_opts_t;
 
@@ -62,6 +64,7 @@ typedef struct steady {
     double kappa_reached;  /* last curvature with a steady state on the
                               continuation path (NAN if none) */
     double reached_adh;    /* largest adhesion use there */
+    double x_reached[4];   /* and the state there: a start for continuing */
     double fail_kappa;     /* curvature of the failing step */
     double fail_psi;       /* largest |psi| at the failing state */
     double fail_adh;       /* largest adhesion use there */
@@ -94,7 +97,10 @@ double steady_sat_threshold(const vehicle_t *v, double sat);
  * R_good/R_bad - 1 <= rtol.  out holds the steady state at *R.  FL_OK;
  * FL_ENOSTEADY with *why_limit set when there is no limit in the bracket:
  * 1 = no unsaturated steady state even at `to` (out describes the failure
- * there), 2 = unsaturated steady states down to `from` (out is at from). */
+ * there), 2 = unsaturated steady states down to `from` (out is at from),
+ * 3 = the state found at the limit could not be solved again (should not
+ * happen).  A failed continuation that got beyond the good end of the
+ * bracket without saturating moves the good end there. */
 typedef struct steady_limit_opts {
     double from, to, rtol, step;
     steady_opts_t solve;   /* P, tol, sat, interrupt; kappa and init unused */

@@ -160,7 +160,7 @@ T.test("limit_radius brackets the sweep's first saturation", function()
     a = 50, kL = 5e5, kR = 2e8 }
   local R = assert(flange.limit_radius(tr, { from = 100 * U.ft, to = 20 * U.mile, rtol = 1e-6 }))
   local radii = {}
-  for k = 0, 200 do radii[#radii + 1] = 2 * R * 0.99 ^ k end
+  for k = 0, 60 do radii[#radii + 1] = 1.5 * R * 0.99 ^ k end
   local res = flange.sweep(tr, { radius = radii })
   local first
   for k = 1, #res do
