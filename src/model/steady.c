@@ -397,6 +397,7 @@ static int path(ctx_t *c, gsl_multiroot_fdfsolver *s, double tol, double minstep
         double tn = fmin(1, tau + dtau), kn, Pn, dp;
         int status;
 
+        if (c->interrupt && *c->interrupt) return FL_EINTR;
         if (!have_t) {
             status = path_tangent(c, &p, tau, x, t);
             if (status == FL_ENOSTEADY) memset(t, 0, sizeof t);  /* no predictor */
@@ -644,6 +645,7 @@ int steady_solve(const vehicle_t *v, const steady_opts_t *o,
     out->kappa_reached = NAN;
     out->fail_kappa = o->kappa;
     if (!isfinite(o->kappa) || !isfinite(P)) return FL_EINVAL;
+    if (o->interrupt && *o->interrupt) return FL_EINTR;
     if (o->linear) return solve_linear_mode(v, o, out, row);
 
     status = ctx_init(&c, v, o);
