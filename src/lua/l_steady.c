@@ -100,7 +100,7 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
         else
             ADD(":");
         if (st->why == STEADY_YAW)
-            ADD(" the yaw %.3g rad exceeds the small-angle limit %.3g rad",
+            ADD(" the yaw %.5g rad exceeds the small-angle limit %.3g rad",
                 st->fail_psi, v->psi_max > 0 ? v->psi_max : VEHICLE_PSI_MAX_DEFAULT);
         else if (st->why == STEADY_EVAL)
             ADD(" %s during the search", fl_strerror(st->eval_status));
@@ -108,7 +108,8 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
             ADD(" the root finder stalls with residual %.3g (tolerance %.3g)",
                 st->fail_residual, so->tol > 0 ? so->tol : STEADY_TOL_DEFAULT);
         if (reached && st->kappa_reached != st->kappa && st->kappa_reached != 0)
-            ADD("; continued from larger radii, steady states end near R = %.6g",
+            ADD("; continued from larger radii%s, steady states end near R = %.6g",
+                !so->init && st->P != 0 ? " (and a frame force smaller alike)" : "",
                 1 / st->kappa_reached);
     }
 #undef ADD

@@ -15,8 +15,8 @@
 #define NMAX 4
 #define PENALTY 1e6          /* residual reported for a state the model rejects */
 #define MAXIT_DIRECT 300     /* root-finder iterations of one solve */
-#define MAXIT_PATH 50       /* ... of a continuation step (a close guess) */
-#define PROGRESS_ITERS 5    /* ... while the residual falls 10% per this many */
+#define MAXIT_PATH 50        /* ... of a continuation step (a close guess) */
+#define PROGRESS_ITERS 5     /* ... while the residual falls 10% per this many */
 #define FD_REL 1e-7          /* forward-difference step, relative */
 #define PATH_MIN_STEP 1e-6   /* smallest continuation step in ln(kappa) (default) */
 #define PATH_Y_SMALL 1e-3    /* start of a path: linear |y| <= this * l */
@@ -267,8 +267,10 @@ static int solve_once(ctx_t *c, gsl_multiroot_fdfsolver *s, const double *x0,
         }
         memcpy(a->x, s->x->data, c->n * sizeof *x0);
     }
-    /* the answer, evaluated with the vehicle's own guards */
-    status = rates(c, &c->vg, a->x, f0, &c->st);
+    /* the answer: evaluated again (the solver's last f may be from a
+     * warm start of another state); the yaw guard is checked below, the
+     * model's other guards are the same for the search copy */
+    status = rates(c, &c->vs, a->x, f0, &c->st);
     a->psi = psi_absmax(a->x, c->n);
     if (status != FL_OK) {
         if (!is_domain_error(status)) return status;

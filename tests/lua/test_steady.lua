@@ -54,6 +54,17 @@ T.test("conical free wheelset tracks at r l/(alpha R)", function()
     -- the tracking radius of the steady position is the curve's radius
     T.rnear(ws:tracking_radius(st.y1), R, 1e-9, "tracking_radius")
   end
+  -- a frame force on a free wheelset is held by lateral creep alone,
+  -- psi = (Fg - P)/(2f) with Fg = 4 W alpha y/l (linear theory, exact here)
+  local R, P = U.mile, 2e4
+  local st = assert(flange.steady(ws, { radius = R, P = P }))
+  local y0 = r * l / (alpha * R)
+  T.near(st.psi1, (4 * W * alpha * y0 / l - P) / (2 * f), 1e-9, "psi with P")
+  T.eq(st.P, nil, "a free wheelset has no frame channel")
+  -- beyond the small-angle limit there is no steady state, and it says so
+  local none, why = flange.steady(ws, { radius = R, P = 3e5 })
+  T.eq(none, nil, "|psi| = 0.15 > psi_max")
+  T.truthy(why:find("small-angle limit", 1, true), "message: " .. why)
   -- the same channels as a simulation row
   local res = flange.simulate(ws, flange.track{ radius = U.mile, length = 10 }, { to = 10, every = 10 })
   local st = flange.steady(ws, { radius = U.mile })
