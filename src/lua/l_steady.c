@@ -54,6 +54,24 @@ static void read_solve_opts(lua_State *L, int t, const char *fn,
     lua_pop(L, 1);
 }
 
+/* A radius: a non-zero number; +-inf (math.huge) is a tangent. */
+static double check_radius(lua_State *L, int idx, const char *fn, const char *field)
+{
+    double R = lua_tonumber(L, idx);
+    if (lua_type(L, idx) != LUA_TNUMBER || isnan(R) || R == 0)
+        l_field_error(L, fn, field, "a non-zero radius (math.huge for a tangent)", idx);
+    return R;
+}
+
+static double get_radius(lua_State *L, int t, const char *fn)
+{
+    double R;
+    lua_getfield(L, t, "radius");
+    R = check_radius(L, -1, fn, "radius");
+    lua_pop(L, 1);
+    return R;
+}
+
 static const char *axle_word(const vehicle_t *v)
 {
     return v->naxles == 1 ? "wheelset" : "truck";
@@ -147,7 +165,7 @@ static int l_steady_steady(lua_State *L)
 
     l_check_table(L, 2, fn, NULL);
     l_check_fields(L, 2, fn, fields, 0);
-    R = l_get_number(L, 2, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+    R = get_radius(L, 2, fn);
     read_solve_opts(L, 2, fn, v, &so, init);
     so.kappa = 1 / R;
     row = new_row(L, v);
@@ -225,11 +243,12 @@ static const char *sweep_param(lua_State *L, const char *fn, lua_Integer *count)
     *count = (lua_Integer)lua_rawlen(L, -1);
     for (lua_Integer k = 1; k <= *count; k++) {
         lua_rawgeti(L, -1, k);
-        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
-            lua_pushfstring(L, "%s[%d]", name, (int)k);
+        lua_pushfstring(L, "%s[%d]", name, (int)k);
+        if (strcmp(name, "radius") == 0)
+            check_radius(L, -2, fn, lua_tostring(L, -1));
+        else if (lua_type(L, -2) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -2)))
             l_field_error(L, fn, lua_tostring(L, -1), "a finite number", -2);
-        }
-        lua_pop(L, 1);
+        lua_pop(L, 2);
     }
     return name;
 }
@@ -287,7 +306,7 @@ static int l_steady_sweep(lua_State *L)
         if (opts) lua_pop(L, 1);
     } else {
         if (!opts) l_field_error(L, fn, "radius", "a non-zero finite number", OPTS);
-        fixed_R = l_get_number(L, OPTS, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+        fixed_R = get_radius(L, OPTS, fn);
     }
 
     buf = new_sweep_buffer(L);                     /* BUF */
@@ -309,11 +328,6 @@ static int l_steady_sweep(lua_State *L)
         value = lua_tonumber(L, -1);
         lua_pop(L, 1);
         R = by_radius ? value : fixed_R;
-        if (R == 0) {
-            lua_pushfstring(L, "%s[%d]", param, (int)k);
-            return luaL_error(L, "%s: field '%s' must be a non-zero radius, got 0",
-                              fn, lua_tostring(L, -1));
-        }
         v = k == 1 ? v1 : sweep_vehicle(L, fn, builder, value);
         if (v->naxles != v1->naxles)
             return luaL_error(L, "%s: the function returned a %s for %s = %f "

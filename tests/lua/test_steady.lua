@@ -26,6 +26,7 @@ T.test("bad arguments name the function and the field", function()
   T.raises(function() flange.steady(ws, { radius = 0 }) end, "flange.steady", "radius")
   T.raises(function() flange.steady(ws, {}) end, "flange.steady", "radius")
   T.raises(function() flange.steady(ws, { radius = 0 / 0 }) end, "radius")
+  T.raises(function() flange.steady(ws, { radius = "1e5" }) end, "radius", "got string")
   T.raises(function() flange.steady(ws, { radius = 1e5, radiu = 1 }) end, "unknown field", "radiu")
   T.raises(function() flange.steady(42, { radius = 1e5 }) end, "flange.steady", "vehicle")
   T.raises(function() flange.steady(ws, { radius = 1e5, init = { y1 = 0 } }) end, "init.psi1")
@@ -61,6 +62,11 @@ T.test("conical free wheelset tracks at r l/(alpha R)", function()
   local y0 = r * l / (alpha * R)
   T.near(st.psi1, (4 * W * alpha * y0 / l - P) / (2 * f), 1e-9, "psi with P")
   T.eq(st.P, nil, "a free wheelset has no frame channel")
+  -- a tangent (math.huge): y = 0, and P alone gives psi = -P/(2f)
+  local tg = assert(flange.steady(ws, { radius = math.huge, P = P }))
+  T.near(tg.y1, 0, 1e-12, "tangent y")
+  T.near(tg.psi1, -P / (2 * f), 1e-12, "tangent psi")
+  T.eq(tg.R, math.huge, "R = math.huge")
   -- beyond the small-angle limit there is no steady state, and it says so
   local none, why = flange.steady(ws, { radius = R, P = 3e5 })
   T.eq(none, nil, "|psi| = 0.15 > psi_max")
@@ -225,6 +231,21 @@ T.test("long simulation ends at the steady state", function()
   local last = res:last()
   for _, k in ipairs{ "y1", "y2" } do T.near(last[k], st[k], 1e-8, k) end
   for _, k in ipairs{ "psi1", "psi2", "psi3" } do T.near(last[k], st[k], 1e-10, k) end
+end)
+
+-- flange.simulate's init = "steady" starts from this state, which then
+-- does not move: every rate is zero to the residual (1e-13 here), so after
+-- 2000 in the drift is below 1e-9.
+T.test("simulate from the steady state stays there", function()
+  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local R = 3000 * U.ft
+  local st = assert(flange.steady(tr, { radius = R }))
+  local res = flange.simulate(tr, flange.track{ radius = R, length = 2000 },
+    { init = "steady", to = 2000, every = 1000 })
+  for _, k in ipairs{ "y1", "psi1", "y2", "psi2" } do
+    T.near(res:row(1)[k], st[k], 1e-12, "start " .. k)
+    T.near(res:last()[k], st[k], 1e-9, "end " .. k)
+  end
 end)
 
 T.test("every steady function has a help entry", function()

@@ -13,7 +13,7 @@ The linear theory (option linear = true) replaces the profile by a cone of conic
   { name = "flange.steady", topic = "steady",
     usage = "flange.steady(vehicle, {radius =, P =, init =, linear =, tol =, sat =})",
     summary = "the steady state on a constant curve",
-    text = [[Finds the state of a wheelset or truck with all rates zero on a curve of radius radius (required, non-zero; negative turns the other way).
+    text = [[Finds the state of a wheelset or truck with all rates zero on a curve of radius radius (required, non-zero; negative turns the other way; math.huge is a tangent).
 
 Options: P the lateral force on the frame (default the vehicle's own P; a free wheelset carries it itself); init a starting state {y1 =, psi1 = [, y2 =, psi2 =]} (any table with those fields, such as an earlier steady state; without it the search continues from a gentle curve); linear = true for the linear theory's steady state instead; tol the accepted residual (default 1e-10, a creepage); sat the adhesion use counted as saturated.
 
