@@ -21,6 +21,11 @@ end)
 
 local function cooperrider(mu) return flange.creep.cooperrider{ f = f, mu = mu } end
 
+-- A moderately flexible truck on the flanged tread.
+local function flanged_truck(mu)
+  return flange.truck{ wheelset = wheelset(flanged, cooperrider(mu)), a = 50, kL = 2e5, kR = 5e7 }
+end
+
 T.test("bad arguments name the function and the field", function()
   local ws = wheelset(flange.profile.conical(alpha), flange.creep.linear{ f = f })
   T.raises(function() flange.steady(ws, { radius = 0 }) end, "flange.steady", "radius")
@@ -139,7 +144,7 @@ end)
 -- once the flange raises the effective conicity), so neighbours with
 -- 2% steps in R differ by less than twice 2% of y.
 T.test("sweep of a flanged truck is continuous", function()
-  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local tr = flanged_truck(0.3)
   local radii = {}
   for k = 0, 100 do radii[#radii + 1] = 10000 * U.ft * 0.98 ^ k end
   local res, why = flange.sweep(tr, { radius = radii })
@@ -223,7 +228,7 @@ end)
 -- rest ends at the steady state.  The transient falls by ~1e-5 per 5000 in
 -- here, so after 25000 in only the residual's effect (~1e-12 in) is left.
 T.test("long simulation ends at the steady state", function()
-  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local tr = flanged_truck(0.3)
   local R = 2000 * U.ft
   local st = assert(flange.steady(tr, { radius = R }))
   local res = flange.simulate(tr, flange.track{ radius = R, length = 25000 },
@@ -237,7 +242,7 @@ end)
 -- does not move: every rate is zero to the residual (1e-13 here), so after
 -- 2000 in the drift is below 1e-9.
 T.test("simulate from the steady state stays there", function()
-  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local tr = flanged_truck(0.3)
   local R = 3000 * U.ft
   local st = assert(flange.steady(tr, { radius = R }))
   local res = flange.simulate(tr, flange.track{ radius = R, length = 2000 },
