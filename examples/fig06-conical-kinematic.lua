@@ -29,15 +29,6 @@ local report = dofile((arg and arg[0] or ""):match("^(.-)[^/]*$") .. "report.lua
 local R = flange.units.mile
 local track = flange.track{ radius = R, length = 2000 }
 
--- Half the range of y over the rows with s1 <= s <= s2.
-local function half_swing(res, s1, s2)
-  local hi, lo = -math.huge, math.huge
-  for i, s in ipairs(res.s) do
-    if s >= s1 and s <= s2 then hi, lo = math.max(hi, res.y1[i]), math.min(lo, res.y1[i]) end
-  end
-  return (hi - lo) / 2
-end
-
 local series = {}
 print("fig06: conical wheelset from rest, R = 1 mile")
 for _, alpha in ipairs{ 0.025, 0.05, 0.1 } do
@@ -45,7 +36,8 @@ for _, alpha in ipairs{ 0.025, 0.05, 0.1 } do
   local res = flange.simulate(ws, track, { step = 1, every = 2 })
   local y0 = report.y0(R, alpha)
   local lambda = 2 * math.pi * math.sqrt(report.r * report.l / alpha)
-  local first, last = half_swing(res, 0, lambda), half_swing(res, track:length() - lambda, track:length())
+  local first = report.half_swing(res, "y1", 0, lambda)
+  local last = report.half_swing(res, "y1", track:length() - lambda, track:length())
   local decay = math.exp(-report.W * alpha * (track:length() - lambda) / (report.l * report.f))
   report.say("  alpha %-5g y0 %.4f in: first half swing %.4f in, wavelength %.0f in (theory %.0f);"
     .. " last/first swing %.4f (theory %.4f)", alpha, y0, first,

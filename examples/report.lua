@@ -112,6 +112,15 @@ function M.wavelength(s, y, level)
   return (c[#c] - c[1]) / (#c - 1)
 end
 
+-- Half the range of column col of res over the rows with s1 <= s <= s2.
+function M.half_swing(res, col, s1, s2)
+  local hi, lo, y = -math.huge, math.huge, res[col]
+  for i, s in ipairs(res.s) do
+    if s >= s1 and s <= s2 then hi, lo = math.max(hi, y[i]), math.min(lo, y[i]) end
+  end
+  return (hi - lo) / 2
+end
+
 -- The bisection root of fn(x) = 0 between lo and hi (a sign change).
 function M.solve(fn, lo, hi)
   local flo = fn(lo)
