@@ -26,8 +26,9 @@
 -- Against the report: as the report says, the non-linear curves lie above
 -- the linear one, more so on tighter curves, and the shift of K1 by f/f_eff
 -- accounts for most of the difference where K1 is small or moderate (the
--- points follow the 1000 ft curve within 7 % up to K1 = 1, within 3 % up
--- to K1 = 0.3; the adhesion use there is 0.7).  At
+-- points follow the 1000 ft curve within 1 % up to K1 = 0.2 and within
+-- 7 % up to K1 = 1, where the leading outer wheel reaches the friction
+-- limit).  At
 -- large K1 our non-linear curves level off below the linear theory's
 -- rigid-truck limit: there the displacement is set by the lateral
 -- parameter too, which also contains f, and the simple shift of K1 alone
