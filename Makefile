@@ -114,3 +114,15 @@ clean:
 .PHONY: man
 man: $(FLANGE)
 	$(FLANGE) -e 'require("flange.mkman").write("man/flange-lua.7")'
+
+# ---- the report's figures (the figures block) ---------------------------
+# Runs each study script examples/figNN-*.lua with -t png -o figures, so
+# that figures/figNN.png are the report's figures 6 to 14 (see the help
+# topic "examples"); tests/sh/test_examples.sh runs them in a temporary
+# directory instead.
+FIGURE_SCRIPTS := $(sort $(wildcard examples/fig[0-9][0-9]-*.lua))
+.PHONY: figures
+figures: $(FLANGE)
+	@for f in $(FIGURE_SCRIPTS); do \
+	    echo "== $$f"; $(FLANGE) -t png -o figures "$$f" || exit 1; \
+	done
