@@ -52,10 +52,11 @@ report.say("  alpha 0.05 from the steady state: y stays within %.4f .. %.4f in",
 series[#series + 1] = { x = steady.s, y = steady.y1, title = "alpha = 0.05, from the steady state",
                         with = "lines dt 2" }
 
-series.title = "Fig. 6  Kinematic mode, conical wheels (R = 1 mile, 2l = 60 in, r = 15 in)"
-series.yrange = { 0, 0.8 }
-series.xlabel = "distance along the curve s (in)"
-series.ylabel = "lateral displacement y (in)"
-series.key = "top right"
-series.grid = true
-report.plot("fig06", series)
+report.plot("fig06", series, {
+  title = "Fig. 6  Kinematic mode, conical wheels (R = 1 mile, 2l = 60 in, r = 15 in)",
+  yrange = { 0, 0.8 },
+  xlabel = "distance along the curve s (in)",
+  ylabel = "lateral displacement y (in)",
+  key = "top right",
+  grid = true,
+})

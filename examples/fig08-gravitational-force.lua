@@ -72,11 +72,12 @@ for _, mu in ipairs{ 0.2, 0.3 } do
                           title = ("2 mu W, mu = %g"):format(mu), with = "lines dt 3" }
 end
 
-series.title = "Fig. 8  Gravitational force, S1002 wheel, neutral points A-D"
-series.xlabel = "lateral displacement y (in)"
-series.ylabel = "gravitational force Fg (lbf)"
-series.key = "bottom right"
-series.yrange = { 10, 1e5 }
-series.logy = true
-series.grid = true
-report.plot("fig08", series)
+report.plot("fig08", series, {
+  title = "Fig. 8  Gravitational force, S1002 wheel, neutral points A-D",
+  xlabel = "lateral displacement y (in)",
+  ylabel = "gravitational force Fg (lbf)",
+  key = "bottom right",
+  yrange = { 10, 1e5 },
+  logy = true,
+  grid = true,
+})

@@ -75,9 +75,10 @@ for _, run in ipairs(runs) do
   series[#series + 1] = { x = res.s, y = res.y1, title = run.title, with = run.with }
 end
 
-series.title = "Fig. 9  Kinematic mode, S1002 wheel, neutral point C (R = 1 mile)"
-series.xlabel = "distance along the curve s (in)"
-series.ylabel = "lateral displacement y (in)"
-series.key = "top right"
-series.grid = true
-report.plot("fig09", series)
+report.plot("fig09", series, {
+  title = "Fig. 9  Kinematic mode, S1002 wheel, neutral point C (R = 1 mile)",
+  xlabel = "distance along the curve s (in)",
+  ylabel = "lateral displacement y (in)",
+  key = "top right",
+  grid = true,
+})

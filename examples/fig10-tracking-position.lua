@@ -69,11 +69,12 @@ series[#series + 1] = { x = cr, y = cy, title = "cone, alpha = 0.05", with = "li
 series[#series + 1] = { x = { 0, Rmax }, y = { clearance, clearance },
                         title = "clearance 0.3 in", with = "lines dt 3" }
 
-series.title = "Fig. 10  Steady tracking position, S1002 wheel against a cone"
-series.xlabel = "curve radius R (ft)"
-series.ylabel = "tracking position y0 (in)"
-series.xrange = { 0, Rmax }
-series.yrange = { 0, 1.2 }
-series.key = "top right"
-series.grid = true
-report.plot("fig10", series)
+report.plot("fig10", series, {
+  title = "Fig. 10  Steady tracking position, S1002 wheel against a cone",
+  xlabel = "curve radius R (ft)",
+  ylabel = "tracking position y0 (in)",
+  xrange = { 0, Rmax },
+  yrange = { 0, 1.2 },
+  key = "top right",
+  grid = true,
+})

@@ -89,11 +89,12 @@ report.say("  the profile's tracking position at 300 ft (figure 10): y = %.3f in
 series[#series + 1] = { x = { 0, length }, y = { y_prof, y_prof },
                         title = "tracking position of the profile", with = "lines dt 2" }
 
-series.title = "Fig. 11  Effect of friction, S1002 wheel at C, R = 300 ft"
-series.xlabel = "distance along the curve s (in)"
-series.ylabel = "lateral displacement y (in)"
-series.xrange = { 0, length }
-series.yrange = { 0, 0.8 }
-series.key = "bottom right"
-series.grid = true
-report.plot("fig11", series)
+report.plot("fig11", series, {
+  title = "Fig. 11  Effect of friction, S1002 wheel at C, R = 300 ft",
+  xlabel = "distance along the curve s (in)",
+  ylabel = "lateral displacement y (in)",
+  xrange = { 0, length },
+  yrange = { 0, 0.8 },
+  key = "bottom right",
+  grid = true,
+})

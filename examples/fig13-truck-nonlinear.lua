@@ -100,11 +100,12 @@ for _, axle in ipairs{ { "y1", "leading" }, { "y2", "trailing" } } do
     st_nl[col] / flange.steady(cone_lin, { radius = R_nl, linear = true })[col])
 end
 
-series.title = "Fig. 13  Effect of non-linearities on the truck's displacement"
-series.xlabel = "curvature D (degrees per 100 ft; R = 5730 ft/D)"
-series.ylabel = "steady displacement (in)"
-series.xrange = { 0, 12 }
-series.yrange = { -0.25, 2.5 }
-series.key = "top right"
-series.grid = true
-report.plot("fig13", series)
+report.plot("fig13", series, {
+  title = "Fig. 13  Effect of non-linearities on the truck's displacement",
+  xlabel = "curvature D (degrees per 100 ft; R = 5730 ft/D)",
+  ylabel = "steady displacement (in)",
+  xrange = { 0, 12 },
+  yrange = { -0.25, 2.5 },
+  key = "top right",
+  grid = true,
+})

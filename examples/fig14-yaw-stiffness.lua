@@ -86,10 +86,11 @@ for _, Rft in ipairs{ 5280, 2000, 1000 } do
   end
 end
 
-series.title = "Fig. 14  Non-linear creep and the yaw-stiffness parameter (conical wheels)"
-series.xlabel = "yaw-stiffness parameter K1 = kR/(2 f a)"
-series.ylabel = "leading-axle displacement y1 / (r l/(alpha R))"
-series.logx = true
-series.key = "top left"
-series.grid = true
-report.plot("fig14", series)
+report.plot("fig14", series, {
+  title = "Fig. 14  Non-linear creep and the yaw-stiffness parameter (conical wheels)",
+  xlabel = "yaw-stiffness parameter K1 = kR/(2 f a)",
+  ylabel = "leading-axle displacement y1 / (r l/(alpha R))",
+  logx = true,
+  key = "top left",
+  grid = true,
+})

@@ -136,7 +136,10 @@ end
 -- Draws a figure: to the terminal by default (a text plot), to name.png
 -- (svg, pdf) when a file terminal is chosen with -t or FLANGE_TERMINAL,
 -- under the -o directory; nothing with -t none.  Prints what was written.
-function M.plot(name, spec)
+-- spec is flange.plot's table; the named fields of opts, if given, are
+-- added to it (so a list of series built in a loop takes its labels).
+function M.plot(name, spec, opts)
+  for k, v in pairs(opts or {}) do spec[k] = v end
   local term = spec.terminal or flange.config.terminal or os.getenv("FLANGE_TERMINAL")
   if term == "png" or term == "svg" or term == "pdf" then
     spec.output = spec.output or (name .. "." .. term)
