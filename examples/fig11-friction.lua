@@ -74,7 +74,7 @@ for _, mu in ipairs{ 0.2, 0.3, 0.4, 0.5 } do
     report.say("          at 300 ft steady y = %.3f in, saturated %s; the run ends at y = %.3f in",
       st.y1, tostring(st.saturated), last.y1)
   else
-    report.say("          at 300 ft no steady state (%s)", why:match("^[^;]*"))
+    report.say("          at 300 ft no steady state: %s", why:match("R = [^:]*: ([^;]*)") or why)
     report.say("          the run slides at y = %.3f in, adhesion %.3f, yaw %.3f rad at s = %.0f in;"
       .. " the yaw reached psi_max at s = %.0f in", last.y1, last.adh11, last.psi1, last.s, s_stop or 0)
   end

@@ -61,8 +61,9 @@ print("fig13: truck displacement against curvature")
 report.say("  linear theory: y1 = %.3f in at D = 1 deg, %.2f times the free wheelset's",
   lin.y1[10], lin.y1[10] / report.y0(radii[10]))
 report.say("  cone, non-linear creep: no slip down to R = %.0f ft (D = %.2f), y1 = %.3f in there"
-  .. " (linear theory %.3f); steady states end at D = %.1f: %s", R_nl / ft, degree(R_nl), st_nl.y1,
-  3 * report.y0(R_nl), degree(nl.R[#nl]), why and why:match("R = [^:]*: ([^;]*)") or "-")
+  .. " (linear theory %.3f); the sweep's last steady state at D = %.1f, none at %.1f: %s", R_nl / ft,
+  degree(R_nl), st_nl.y1, 3 * report.y0(R_nl), degree(nl.R[#nl]), degree(radii[#nl + 1]),
+  why and why:match("R = [^:]*: ([^;]*)") or "-")
 report.say("  S1002 at C, non-linear creep: no slip down to R = %.0f ft (D = %.2f), y1 = %.3f in there;"
   .. " sliding on the flange at D = 12: y1 = %.3f in", R_np / ft, degree(R_np), st_np.y1, np.y1[#np])
 
