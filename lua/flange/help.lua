@@ -344,6 +344,12 @@ local function by_string(q)
     if last == q then found[#found + 1] = x end
   end
   if #found == 1 then return M.format_entry(found[1]) end
+  -- a name of Lua's own library, before searching the texts for it
+  if #found == 0 and q:match("^[%a_][%w_.]*$") then
+    local ok, v = pcall(load("return " .. q, "=help", "t", _G))
+    local lname = ok and v ~= nil and lua_name_of(v)
+    if lname then return lname .. " is part of Lua: see " .. MANUAL .. lname .. "\n" end
+  end
   -- a word in the names and summaries, else in the texts
   local lq = q:lower()
   for _, fields in ipairs{ { "name", "summary" }, { "text" } } do
@@ -365,11 +371,6 @@ local function by_string(q)
   if #found > 0 then
     return string.format("Entries about %q:\n", q) .. table_of(found, usage_of) .. "\n"
   end
-  local ok, v = pcall(load("return " .. q, "=help", "t", _G))
-  if ok and v ~= nil and q:match("^[%a_][%w_.]*$") then
-    local lname = lua_name_of(v)
-    if lname then return lname .. " is part of Lua: see " .. MANUAL .. lname .. "\n" end
-  end
   return nil, string.format("help: nothing about %q; help() lists the topics", q)
 end
 
@@ -388,7 +389,17 @@ local function by_value(v)
         local t = format_table(name, v)
         if t then return t end
       end
-      if d.byname[name] then return M.format_entry(d.byname[name]) end
+      if d.byname[name] then
+        -- one C function may serve several documented names (a method
+        -- shared by Wheelset and Truck): show every entry it has
+        local parts = {}
+        for _, f in ipairs(M.functions()) do
+          if f.value == v and d.byname[f.name] then
+            parts[#parts + 1] = M.format_entry(d.byname[f.name])
+          end
+        end
+        return table.concat(parts, "\n")
+      end
       return nil, string.format("help: %s has no documentation yet", name)
     end
     local lname = lua_name_of(v)
