@@ -46,6 +46,13 @@ for f in $scripts; do
 done
 echo "all scripts to PNG: $(($(date +%s) - start)) s"
 
+# two numbers the runs measure that theory fixes (MODEL.md sec. 9): the
+# kinematic wavelength 2 pi sqrt(r l/alpha) = 596 in of the 1/20 cone,
+# measured from the run's crossings of y0 to the nearest inch, and the
+# 0.3 in clearance reached at r l/(0.3 alpha) = 2500 ft
+check "fig06 measures the 596 in wavelength" grep -q "alpha 0.05 .*wavelength 596 in (theory 596)" "$tmp/out-06.txt"
+check "fig10 finds the 2500 ft clearance radius" grep -q "y = 0.3 in at R = 2500 ft" "$tmp/out-10.txt"
+
 # the default terminal: a text plot on standard output, no file
 (cd "$tmp" && COLUMNS=100 LINES=30 "$FLANGE" "$top/examples/fig06-conical-kinematic.lua") >"$tmp/dumb.txt" 2>&1
 check "text plot exits 0" [ $? -eq 0 ]
@@ -56,7 +63,7 @@ check "text plot writes no file" [ -z "$(ls "$tmp" | grep -v -e '^png-' -e '\.tx
 # -t none: numbers only, from another directory
 mkdir "$tmp/none" && (cd "$tmp/none" && "$FLANGE" -t none "$top/examples/fig10-tracking-position.lua") >"$tmp/none.txt" 2>&1
 check "-t none exits 0" [ $? -eq 0 ]
-check "-t none prints the 2500 ft check" grep -q "y = 0.3 in at R = 2500 ft" "$tmp/none.txt"
+check "-t none prints the numbers" grep -q "y = 0.3 in at R = 2500 ft" "$tmp/none.txt"
 check "-t none writes no file" [ -z "$(ls "$tmp/none")" ]
 check "-t none says it wrote nothing" [ "$(grep -c '^wrote' "$tmp/none.txt")" -eq 0 ]
 
