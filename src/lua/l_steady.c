@@ -54,6 +54,24 @@ static void read_solve_opts(lua_State *L, int t, const char *fn,
     lua_pop(L, 1);
 }
 
+/* A radius: a non-zero number; +-inf (math.huge) is a tangent. */
+static double check_radius(lua_State *L, int idx, const char *fn, const char *field)
+{
+    double R = lua_tonumber(L, idx);
+    if (lua_type(L, idx) != LUA_TNUMBER || isnan(R) || R == 0)
+        l_field_error(L, fn, field, "a non-zero radius (math.huge for a tangent)", idx);
+    return R;
+}
+
+static double get_radius(lua_State *L, int t, const char *fn)
+{
+    double R;
+    lua_getfield(L, t, "radius");
+    R = check_radius(L, -1, fn, "radius");
+    lua_pop(L, 1);
+    return R;
+}
+
 static const char *axle_word(const vehicle_t *v)
 {
     return v->naxles == 1 ? "wheelset" : "truck";
@@ -100,7 +118,7 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
         else
             ADD(":");
         if (st->why == STEADY_YAW)
-            ADD(" the yaw %.3g rad exceeds the small-angle limit %.3g rad",
+            ADD(" the yaw %.5g rad exceeds the small-angle limit %.3g rad",
                 st->fail_psi, v->psi_max > 0 ? v->psi_max : VEHICLE_PSI_MAX_DEFAULT);
         else if (st->why == STEADY_EVAL)
             ADD(" %s during the search", fl_strerror(st->eval_status));
@@ -108,7 +126,8 @@ static const char *push_why(lua_State *L, const vehicle_t *v,
             ADD(" the root finder stalls with residual %.3g (tolerance %.3g)",
                 st->fail_residual, so->tol > 0 ? so->tol : STEADY_TOL_DEFAULT);
         if (reached && st->kappa_reached != st->kappa && st->kappa_reached != 0)
-            ADD("; continued from larger radii, steady states end near R = %.6g",
+            ADD("; continued from larger radii%s, steady states end near R = %.6g",
+                !so->init && st->P != 0 ? " (and a frame force smaller alike)" : "",
                 1 / st->kappa_reached);
     }
 #undef ADD
@@ -146,7 +165,7 @@ static int l_steady_steady(lua_State *L)
 
     l_check_table(L, 2, fn, NULL);
     l_check_fields(L, 2, fn, fields, 0);
-    R = l_get_number(L, 2, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+    R = get_radius(L, 2, fn);
     read_solve_opts(L, 2, fn, v, &so, init);
     so.kappa = 1 / R;
     row = new_row(L, v);
@@ -224,11 +243,12 @@ static const char *sweep_param(lua_State *L, const char *fn, lua_Integer *count)
     *count = (lua_Integer)lua_rawlen(L, -1);
     for (lua_Integer k = 1; k <= *count; k++) {
         lua_rawgeti(L, -1, k);
-        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
-            lua_pushfstring(L, "%s[%d]", name, (int)k);
+        lua_pushfstring(L, "%s[%d]", name, (int)k);
+        if (strcmp(name, "radius") == 0)
+            check_radius(L, -2, fn, lua_tostring(L, -1));
+        else if (lua_type(L, -2) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -2)))
             l_field_error(L, fn, lua_tostring(L, -1), "a finite number", -2);
-        }
-        lua_pop(L, 1);
+        lua_pop(L, 2);
     }
     return name;
 }
@@ -259,7 +279,8 @@ static int l_steady_sweep(lua_State *L)
     const char *param;
     lua_Integer count;
     double fixed_R = NAN, init[4], prev_x[4], prev_kappa = NAN, *row, *out;
-    int have_prev = 0;
+    double front_x[4], front_kappa = NAN;   /* farthest state beyond prev */
+    int have_prev = 0, have_front = 0;
     steady_opts_t so;
     steady_t st;
     result_t **buf;
@@ -285,7 +306,7 @@ static int l_steady_sweep(lua_State *L)
         if (opts) lua_pop(L, 1);
     } else {
         if (!opts) l_field_error(L, fn, "radius", "a non-zero finite number", OPTS);
-        fixed_R = l_get_number(L, OPTS, fn, "radius", L_REQUIRED | L_NONZERO, 0);
+        fixed_R = get_radius(L, OPTS, fn);
     }
 
     buf = new_sweep_buffer(L);                     /* BUF */
@@ -307,18 +328,20 @@ static int l_steady_sweep(lua_State *L)
         value = lua_tonumber(L, -1);
         lua_pop(L, 1);
         R = by_radius ? value : fixed_R;
-        if (R == 0) {
-            lua_pushfstring(L, "%s[%d]", param, (int)k);
-            return luaL_error(L, "%s: field '%s' must be a non-zero radius, got 0",
-                              fn, lua_tostring(L, -1));
-        }
         v = k == 1 ? v1 : sweep_vehicle(L, fn, builder, value);
         if (v->naxles != v1->naxles)
             return luaL_error(L, "%s: the function returned a %s for %s = %f "
                               "but a %s for the first value", fn, axle_word(v),
                               param, value, axle_word(v1));
         so.kappa = 1 / R;
-        if (have_prev) {
+        so.min_step = 0;
+        if (have_front && (so.kappa - front_kappa) * (front_kappa - prev_kappa) > 0) {
+            /* beyond where the branch was last seen to end: from there,
+             * and only a coarse look (that end is known already) */
+            so.init = front_x;
+            so.init_kappa = front_kappa;
+            so.min_step = 1e-3;
+        } else if (have_prev) {
             /* continuation: from the neighbour's state (and, along the
              * radii, from the neighbour's curve) */
             so.init = prev_x;
@@ -337,7 +360,16 @@ static int l_steady_sweep(lua_State *L)
             memcpy(prev_x, st.x, sizeof prev_x);
             prev_kappa = st.kappa;
             have_prev = 1;
+            have_front = 0;
         } else if (status == FL_ENOSTEADY) {
+            if (by_radius && have_prev && st.kappa_reached == st.kappa_reached &&
+                (st.kappa_reached - prev_kappa) * (so.kappa - prev_kappa) > 0 &&
+                (!have_front || fabs(st.kappa_reached - prev_kappa) >
+                                fabs(front_kappa - prev_kappa))) {
+                memcpy(front_x, st.x_reached, sizeof front_x);
+                front_kappa = st.kappa_reached;
+                have_front = 1;
+            }
             if (lua_isnil(L, MSG)) {
                 const char *why = push_why(L, v, &so, &st);
                 if (!by_radius) {
@@ -402,7 +434,10 @@ static int l_steady_limit_radius(lua_State *L)
     }
     if (status != FL_ENOSTEADY) return raise_status(L, fn, status, R);
     lua_pushnil(L);
-    if (why == 2) {
+    if (why == 3) {
+        lua_pushfstring(L, "%s: the steady state at the limit R = %f could not be "
+                        "found again", fn, R);
+    } else if (why == 2) {
         lua_pushfstring(L, "%s: steady without saturation down to from = %f; "
                         "the limit is smaller (lower 'from')", fn, lo.from);
     } else if (st.why == STEADY_FOUND) {

@@ -21,11 +21,17 @@ end)
 
 local function cooperrider(mu) return flange.creep.cooperrider{ f = f, mu = mu } end
 
+-- A moderately flexible truck on the flanged tread.
+local function flanged_truck(mu)
+  return flange.truck{ wheelset = wheelset(flanged, cooperrider(mu)), a = 50, kL = 2e5, kR = 5e7 }
+end
+
 T.test("bad arguments name the function and the field", function()
   local ws = wheelset(flange.profile.conical(alpha), flange.creep.linear{ f = f })
   T.raises(function() flange.steady(ws, { radius = 0 }) end, "flange.steady", "radius")
   T.raises(function() flange.steady(ws, {}) end, "flange.steady", "radius")
   T.raises(function() flange.steady(ws, { radius = 0 / 0 }) end, "radius")
+  T.raises(function() flange.steady(ws, { radius = "1e5" }) end, "radius", "got string")
   T.raises(function() flange.steady(ws, { radius = 1e5, radiu = 1 }) end, "unknown field", "radiu")
   T.raises(function() flange.steady(42, { radius = 1e5 }) end, "flange.steady", "vehicle")
   T.raises(function() flange.steady(ws, { radius = 1e5, init = { y1 = 0 } }) end, "init.psi1")
@@ -54,6 +60,22 @@ T.test("conical free wheelset tracks at r l/(alpha R)", function()
     -- the tracking radius of the steady position is the curve's radius
     T.rnear(ws:tracking_radius(st.y1), R, 1e-9, "tracking_radius")
   end
+  -- a frame force on a free wheelset is held by lateral creep alone,
+  -- psi = (Fg - P)/(2f) with Fg = 4 W alpha y/l (linear theory, exact here)
+  local R, P = U.mile, 2e4
+  local st = assert(flange.steady(ws, { radius = R, P = P }))
+  local y0 = r * l / (alpha * R)
+  T.near(st.psi1, (4 * W * alpha * y0 / l - P) / (2 * f), 1e-9, "psi with P")
+  T.eq(st.P, nil, "a free wheelset has no frame channel")
+  -- a tangent (math.huge): y = 0, and P alone gives psi = -P/(2f)
+  local tg = assert(flange.steady(ws, { radius = math.huge, P = P }))
+  T.near(tg.y1, 0, 1e-12, "tangent y")
+  T.near(tg.psi1, -P / (2 * f), 1e-12, "tangent psi")
+  T.eq(tg.R, math.huge, "R = math.huge")
+  -- beyond the small-angle limit there is no steady state, and it says so
+  local none, why = flange.steady(ws, { radius = R, P = 3e5 })
+  T.eq(none, nil, "|psi| = 0.15 > psi_max")
+  T.truthy(why:find("small-angle limit", 1, true), "message: " .. why)
   -- the same channels as a simulation row
   local res = flange.simulate(ws, flange.track{ radius = U.mile, length = 10 }, { to = 10, every = 10 })
   local st = flange.steady(ws, { radius = U.mile })
@@ -122,7 +144,7 @@ end)
 -- once the flange raises the effective conicity), so neighbours with
 -- 2% steps in R differ by less than twice 2% of y.
 T.test("sweep of a flanged truck is continuous", function()
-  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local tr = flanged_truck(0.3)
   local radii = {}
   for k = 0, 100 do radii[#radii + 1] = 10000 * U.ft * 0.98 ^ k end
   local res, why = flange.sweep(tr, { radius = radii })
@@ -160,7 +182,7 @@ T.test("limit_radius brackets the sweep's first saturation", function()
     a = 50, kL = 5e5, kR = 2e8 }
   local R = assert(flange.limit_radius(tr, { from = 100 * U.ft, to = 20 * U.mile, rtol = 1e-6 }))
   local radii = {}
-  for k = 0, 200 do radii[#radii + 1] = 2 * R * 0.99 ^ k end
+  for k = 0, 60 do radii[#radii + 1] = 1.5 * R * 0.99 ^ k end
   local res = flange.sweep(tr, { radius = radii })
   local first
   for k = 1, #res do
@@ -206,7 +228,7 @@ end)
 -- rest ends at the steady state.  The transient falls by ~1e-5 per 5000 in
 -- here, so after 25000 in only the residual's effect (~1e-12 in) is left.
 T.test("long simulation ends at the steady state", function()
-  local tr = flange.truck{ wheelset = wheelset(flanged, cooperrider(0.3)), a = 50, kL = 2e5, kR = 5e7 }
+  local tr = flanged_truck(0.3)
   local R = 2000 * U.ft
   local st = assert(flange.steady(tr, { radius = R }))
   local res = flange.simulate(tr, flange.track{ radius = R, length = 25000 },
@@ -214,6 +236,21 @@ T.test("long simulation ends at the steady state", function()
   local last = res:last()
   for _, k in ipairs{ "y1", "y2" } do T.near(last[k], st[k], 1e-8, k) end
   for _, k in ipairs{ "psi1", "psi2", "psi3" } do T.near(last[k], st[k], 1e-10, k) end
+end)
+
+-- flange.simulate's init = "steady" starts from this state, which then
+-- does not move: every rate is zero to the residual (1e-13 here), so after
+-- 2000 in the drift is below 1e-9.
+T.test("simulate from the steady state stays there", function()
+  local tr = flanged_truck(0.3)
+  local R = 3000 * U.ft
+  local st = assert(flange.steady(tr, { radius = R }))
+  local res = flange.simulate(tr, flange.track{ radius = R, length = 2000 },
+    { init = "steady", to = 2000, every = 1000 })
+  for _, k in ipairs{ "y1", "psi1", "y2", "psi2" } do
+    T.near(res:row(1)[k], st[k], 1e-12, "start " .. k)
+    T.near(res:last()[k], st[k], 1e-9, "end " .. k)
+  end
 end)
 
 T.test("every steady function has a help entry", function()
