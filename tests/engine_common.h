@@ -74,7 +74,7 @@ static inline profile_t *flanged_poly(void)
 
 static inline wheelset_t ws_make(const profile_t *p, const creep_t *law)
 {
-    wheelset_t ws = { WS_R, WS_L, WS_W, 0.0, p, law };
+    wheelset_t ws = { .r = WS_R, .l = WS_L, .W = WS_W, .delta0 = 0.0, .profile = p, .creep = law };
     return ws;
 }
 

@@ -81,7 +81,7 @@ static void rig_make(rig_t *g, profile_t *prof, creep_t *law, double W,
 {
     g->prof = prof;
     g->law = law;
-    g->ws = (wheelset_t){ R0, L0, W, 0.0, prof, law };
+    g->ws = (wheelset_t){ .r = R0, .l = L0, .W = W, .delta0 = 0.0, .profile = prof, .creep = law };
     g->v = (vehicle_t){ naxles, { &g->ws, &g->ws }, a, kL, kR, 0.0,
                         VEHICLE_PSI_MAX_DEFAULT };
 }

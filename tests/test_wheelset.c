@@ -249,6 +249,71 @@ static void test_paths_agree(void **state)
     creep_free(cb);
 }
 
+/* wheelset_prepare changes only the rounding: the geometry of a prepared
+ * wheelset (g0 kept; for a polynomial, even and odd parts about delta0)
+ * matches the plain evaluation.  Both sum the same polynomial; Horner's
+ * error is below 2n eps sum|c_k x^k| < 1e-15 here (|x| < 1.5, n = 9), the
+ * Taylor shift adds as much again, so 1e-13 in g and g' is generous. */
+static void check_prepared(const profile_t *p, double delta0, double ymax)
+{
+    creep_t *law = law_make(CREEP_LINEAR, WS_F, WS_F, 0);
+    wheelset_t plain = ws_make(p, law), prep;
+    ws_geom_t a, b;
+    plain.delta0 = delta0;
+    prep = plain;
+    assert_int_equal(wheelset_prepare(&prep), FL_OK);
+    assert_true(p->kind != PROFILE_POLY || prep.prep.npair > 0);
+    for (double y = -ymax; y <= ymax; y += ymax / 37) {
+        assert_int_equal(wheelset_geometry(&plain, y, 0.004, &a), FL_OK);
+        assert_int_equal(wheelset_geometry(&prep, y, 0.004, &b), FL_OK);
+        NEAR(b.r1 - WS_R, a.r1 - WS_R, 1e-13, "r1 prepared");
+        NEAR(b.r2 - WS_R, a.r2 - WS_R, 1e-13, "r2 prepared");
+        NEAR(b.t1, a.t1, 1e-13, "t1 prepared");
+        NEAR(b.t2, a.t2, 1e-13, "t2 prepared");
+        NEAR(b.Fg, a.Fg, 1e-13 * WS_W * 4, "Fg prepared");
+        NEAR(b.Mg, a.Mg, 1e-13 * WS_W * WS_L, "Mg prepared");
+        RNEAR(b.N1, a.N1, 1e-14, "N1 prepared");
+    }
+    /* a changed delta0 is noticed: the plain path answers, not stale data */
+    prep.delta0 = plain.delta0 = delta0 + 0.01;
+    assert_int_equal(wheelset_geometry(&plain, 0.2, 0, &a), FL_OK);
+    assert_int_equal(wheelset_geometry(&prep, 0.2, 0, &b), FL_OK);
+    NEAR(b.r1, a.r1, 0, "r1 after delta0 changed");
+    NEAR(b.t2, a.t2, 0, "t2 after delta0 changed");
+    creep_free(law);
+}
+
+static void test_prepared_geometry(void **state)
+{
+    static const double c[9] = { 0.3, -0.2, 0.4, 0.1, -0.3, 0.05, 0.2, -0.1, 0.05 };
+    profile_t *flanged = flanged_poly();
+    profile_t *scaled = profile_poly_scaled(c, 9, 0.1, 0.7);
+    profile_t *cone = profile_conical(0.05);
+    creep_t *law = law_make(CREEP_LINEAR, WS_F, WS_F, 0);
+    wheelset_t ws;
+    ws_geom_t g;
+    (void)state;
+    assert_non_null(scaled);
+    check_prepared(flanged, 0.1, 0.6);
+    check_prepared(scaled, 0.13, 0.5);
+    check_prepared(cone, 0.13, 0.6);
+    /* off the profile on either side, as profile_eval says */
+    scaled->umin = -0.3;
+    scaled->umax = 0.5;
+    ws = ws_make(scaled, law);
+    ws.delta0 = 0.1;
+    assert_int_equal(wheelset_prepare(&ws), FL_OK);
+    assert_int_equal(wheelset_geometry(&ws, 0.39, 0, &g), FL_OK);
+    assert_int_equal(wheelset_geometry(&ws, 0.41, 0, &g), FL_EOFFPROFILE);
+    assert_int_equal(wheelset_geometry(&ws, -0.41, 0, &g), FL_EOFFPROFILE);
+    ws.delta0 = 0.6;
+    assert_int_equal(wheelset_prepare(&ws), FL_EOFFPROFILE);
+    profile_free(flanged);
+    profile_free(scaled);
+    profile_free(cone);
+    creep_free(law);
+}
+
 /* Deep gross sliding: the load is far beyond 2 mu N, so the wheel slides
  * at the regularised slope eps: (Qy - 2 mu N) = 2 eps (w - 3 mu N). */
 static void test_deep_sliding_closed_form(void **state)
@@ -309,6 +374,7 @@ int main(void)
         cmocka_unit_test(test_random_states_anisotropic),
         cmocka_unit_test(test_random_states_polach),
         cmocka_unit_test(test_paths_agree),
+        cmocka_unit_test(test_prepared_geometry),
         cmocka_unit_test(test_deep_sliding_closed_form),
         cmocka_unit_test(test_no_solution_is_reported),
     };

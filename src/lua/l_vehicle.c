@@ -81,6 +81,7 @@ static int l_wheelset_new(lua_State *L)
     /* the neutral point must be on the profile */
     l_callback_enter(L);
     st = profile_eval(w->ws.profile, w->ws.delta0, &g, &dg);
+    if (st == FL_OK) st = wheelset_prepare(&w->ws);
     if (st == FL_EOFFPROFILE)
         return luaL_error(L, "%s: field 'delta0' = %f is off the profile", fn, w->ws.delta0);
     if (st != FL_OK) return l_status_error(L, fn, st, "at delta0");

@@ -2,21 +2,98 @@
  * of sec. 4, solved by Newton's method with a backtracking line search. */
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "model/status.h"
 #include "model/wheelset.h"
 
+int wheelset_prepare(wheelset_t *ws)
+{
+    const profile_t *p = ws->profile;
+    ws_prep_t *q = &ws->prep;
+    double d0;
+    int st;
+    memset(q, 0, sizeof *q);
+    if ((st = profile_eval(p, ws->delta0, &q->g0, &d0)) != FL_OK)
+        return st;
+    if (p->kind == PROFILE_POLY && p->n <= 2 * WS_PAIR_MAX) {
+        /* e: the coefficients in t = (u - delta0)/uscale, by a Taylor shift
+         * of c to x0 = (delta0 - u0)/uscale (repeated synthetic division) */
+        double e[2 * WS_PAIR_MAX], x0 = (ws->delta0 - p->u0) / p->uscale;
+        size_t n = p->n;
+        memcpy(e, p->c, n * sizeof *e);
+        for (size_t k = 0; k + 1 < n; k++)
+            for (size_t j = n - 1; j > k; j--)
+                e[j - 1] += x0 * e[j];
+        q->npair = (int)((n + 1) / 2);
+        for (int m = 0; m < q->npair; m++) {
+            size_t ke = 2 * (size_t)m + 2, ko = 2 * (size_t)m + 1;
+            q->a[m] = ke < n ? e[ke] : 0;
+            q->b[m] = ko < n ? e[ko] : 0;
+            q->c[m] = ko < n ? (double)ko * e[ko] : 0;
+            q->d[m] = ke < n ? (double)ke * e[ke] : 0;
+        }
+    }
+    q->profile = p;
+    q->delta0 = ws->delta0;
+    return FL_OK;
+}
+
+/* gp = g(delta0 + y) - g0, gm = g(delta0 - y) - g0 and the slopes there. */
+static int profile_pair(const wheelset_t *ws, double y, double *gp, double *tp,
+                        double *gm, double *tm)
+{
+    const ws_prep_t *q = &ws->prep;
+    const profile_t *p = ws->profile;
+    int prepared = q->profile == p && q->delta0 == ws->delta0;
+    double g0, d0;
+    int st;
+    if (prepared && q->npair > 0) {
+        double up = ws->delta0 + y, um = ws->delta0 - y;
+        double h = p->uscale, t = y / h, z = t * t;
+        int m = q->npair - 1;
+        double A = q->a[m], B = q->b[m], C = q->c[m], D = q->d[m];
+        if (up < p->umin || up > p->umax || um < p->umin || um > p->umax)
+            return FL_EOFFPROFILE;
+        /* four independent Horner sums in t^2, each half as long as the
+         * polynomial: both wheels for less than the price of one */
+        while (m-- > 0) {
+            A = A * z + q->a[m];
+            B = B * z + q->b[m];
+            C = C * z + q->c[m];
+            D = D * z + q->d[m];
+        }
+        A *= z;
+        B *= t;
+        D *= t;
+        *gp = A + B;
+        *gm = A - B;
+        *tp = (C + D) / h;
+        *tm = (C - D) / h;
+        return isfinite(*gp + *gm + *tp + *tm) ? FL_OK : FL_ENONFINITE;
+    }
+    if (prepared) {
+        g0 = q->g0;
+    } else if ((st = profile_eval(p, ws->delta0, &g0, &d0)) != FL_OK) {
+        return st;
+    }
+    if ((st = profile_eval(p, ws->delta0 + y, gp, tp)) != FL_OK ||
+        (st = profile_eval(p, ws->delta0 - y, gm, tm)) != FL_OK)
+        return st;
+    *gp -= g0;
+    *gm -= g0;
+    return FL_OK;
+}
+
 int wheelset_geometry(const wheelset_t *ws, double y, double psi, ws_geom_t *g)
 {
-    double g0, d0, gp, tp, gm, tm, l = ws->l, W = ws->W;
+    double gp, tp, gm, tm, l = ws->l, W = ws->W;
     int st;
     if (!isfinite(y) || !isfinite(psi)) return FL_ENONFINITE;
-    if ((st = profile_eval(ws->profile, ws->delta0, &g0, &d0)) != FL_OK ||
-        (st = profile_eval(ws->profile, ws->delta0 + y, &gp, &tp)) != FL_OK ||
-        (st = profile_eval(ws->profile, ws->delta0 - y, &gm, &tm)) != FL_OK)
+    if ((st = profile_pair(ws, y, &gp, &tp, &gm, &tm)) != FL_OK)
         return st;
-    g->r1 = ws->r + (gp - g0);
-    g->r2 = ws->r + (gm - g0);
+    g->r1 = ws->r + gp;
+    g->r2 = ws->r + gm;
     g->t1 = tp;
     g->t2 = tm;
     g->N1 = W * sqrt(1 + tp * tp);

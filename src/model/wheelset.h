@@ -6,6 +6,22 @@
 #include "model/profile.h"
 #include "model/creep.h"
 
+#define WS_PAIR_MAX 21         /* pair coefficients: polynomials to degree 41 */
+
+/* What wheelset_prepare derives once from the profile and delta0; used
+ * only while ws->profile and ws->delta0 are the ones it was made for. */
+typedef struct ws_prep {
+    const profile_t *profile;
+    double delta0;
+    double g0;                 /* g(delta0) */
+    /* A polynomial about delta0, in t = y/uscale:
+     *   g(delta0 +- y) - g0 = t^2 a(t^2) +- t b(t^2)
+     *   uscale g'(delta0 +- y) = c(t^2) +- t d(t^2)
+     * a, b, c, d each of npair coefficients; npair = 0: no such form. */
+    int npair;
+    double a[WS_PAIR_MAX], b[WS_PAIR_MAX], c[WS_PAIR_MAX], d[WS_PAIR_MAX];
+} ws_prep_t;
+
 typedef struct wheelset {
     double r;                 /* nominal rolling radius */
     double l;                 /* half the distance between contact points */
@@ -13,6 +29,7 @@ typedef struct wheelset {
     double delta0;            /* neutral (reference) point on the profile */
     const profile_t *profile; /* not owned */
     const creep_t *creep;     /* not owned */
+    ws_prep_t prep;           /* wheelset_prepare; all zero: not prepared */
 } wheelset_t;
 
 typedef struct ws_geom {
@@ -33,6 +50,14 @@ typedef struct ws_creep {
     double h1, h2;         /* saturation factors S/w */
     int iters;             /* Newton iterations used */
 } ws_creep_t;
+
+/* Derive what every geometry evaluation would otherwise recompute: g at
+ * delta0 and, for a polynomial profile, its even and odd parts about
+ * delta0, so that both wheels cost one polynomial of half the degree.
+ * Call after setting profile and delta0 (again after changing them);
+ * geometry is the same to rounding without it, only slower.  Returns FL_OK
+ * or the profile's status at delta0 (then nothing is prepared). */
+int wheelset_prepare(wheelset_t *ws);
 
 /* Geometry at lateral displacement y and yaw psi.  Returns FL_OK, or the
  * profile's status (FL_EOFFPROFILE, FL_ECALLBACK), FL_ENONFINITE. */
