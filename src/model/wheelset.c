@@ -134,8 +134,30 @@ typedef struct solve_ctx {
     const creep_t *law;
     double fx, fy;
     double a[2], N[2];
+    double iM[2];         /* 1/(mu N_j) for Cooperrider's law, else 0 */
     double Qy, Qpsi;
 } solve_ctx_t;
+
+/* creep_sat for wheel j, with the linear law and Cooperrider's cubic below
+ * saturation inline and the division by mu N done once per solve: these
+ * run several times per right-hand side. */
+static inline int sat(const solve_ctx_t *cx, int j, double w, double *h, double *dh)
+{
+    if (cx->law->kind == CREEP_LINEAR) {
+        *h = 1;
+        *dh = 0;
+        return FL_OK;
+    }
+    if (cx->iM[j] > 0) {
+        double u = w * cx->iM[j];
+        if (u < 3) {
+            *h = 1 + u * (u * (1.0 / 27) - 1.0 / 3);
+            *dh = (u * (2.0 / 27) - 1.0 / 3) * cx->iM[j];
+            return FL_OK;
+        }
+    }
+    return creep_sat(cx->law, w, cx->N[j], h, dh);
+}
 
 /* Everything known at one trial point (vy, c). */
 typedef struct point {
@@ -155,8 +177,10 @@ static int eval_point(const solve_ctx_t *cx, point_t *p)
     p->scale = fabs(cx->Qy) + fabs(cx->Qpsi);
     for (int j = 0; j < 2; j++) {
         double vx = cx->a[j] + c, X = fx * vx, Y = fy * vy;
-        double w = hypot(X, Y), h, dh;
-        int st = creep_sat(cx->law, w, cx->N[j], &h, &dh);
+        /* no overflow to guard against (hypot's price): |X|, |Y| are
+         * creep forces far below 1e150 */
+        double w = sqrt(X * X + Y * Y), h, dh;
+        int st = sat(cx, j, w, &h, &dh);
         if (st != FL_OK) return st;
         p->R[0] += h * Y;
         p->R[1] += h * X;
@@ -299,6 +323,9 @@ int wheelset_solve_creep(const wheelset_t *ws, const ws_geom_t *g,
     cx.a[1] = (ws->r - g->r2) / ws->r;
     cx.N[0] = g->N1;
     cx.N[1] = g->N2;
+    for (int j = 0; j < 2; j++)
+        cx.iM[j] = law->kind == CREEP_COOPERRIDER && law->mu * cx.N[j] > 0
+                       ? 1 / (law->mu * cx.N[j]) : 0;
     cx.Qy = Qy;
     cx.Qpsi = Qpsi;
 
