@@ -137,6 +137,30 @@ static void append_and_grow(void **state)
     assert_int_equal(r->cap, 2000);
     assert_true(r->cols[0][1000] == 1000 && r->cols[0][999] == 999);
     result_free(r);
+    /* a large table (64 columns x 20000 rows, 10 MB) lives in one block;
+     * growing past the reservation moves every column intact */
+    {
+        const char *names64[64];
+        char buf[64][8];
+        for (int j = 0; j < 64; j++) {
+            snprintf(buf[j], sizeof buf[j], "c%d", j);
+            names64[j] = buf[j];
+        }
+        r = result_new(names64, 64);
+        assert_int_equal(result_reserve(r, 20000), FL_OK);
+        assert_non_null(r->block);
+        for (int i = 0; i < 25000; i++) {
+            double row64[64];
+            for (int j = 0; j < 64; j++) row64[j] = i + j / 100.0;
+            assert_int_equal(result_append(r, row64), FL_OK);
+        }
+        assert_int_equal(r->cap, 40000);
+        for (int i = 0; i < 25000; i += 997)
+            for (int j = 0; j < 64; j += 7)
+                assert_true(r->cols[j][i] == i + j / 100.0);
+        assert_true(result_col(r, "c63")[24999] == 24999 + 0.63);
+        result_free(r);
+    }
     result_free(NULL);
     assert_null(result_new(NULL, 3));
     assert_null(result_new(names3, 0));

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -60,8 +61,9 @@ void result_free(result_t *r)
         result_stream_abort(r);
     for (size_t i = 0; i < r->ncols; i++) {
         if (r->names) free(r->names[i]);
-        if (r->cols) free(r->cols[i]);
+        if (r->cols && !r->block) free(r->cols[i]);
     }
+    free(r->block);
     free(r->names);
     free(r->cols);
     free(r->stats);
@@ -335,10 +337,42 @@ int result_write(const result_t *r, const char *path,
 
 /* ---- rows ---- */
 
+#define BLOCK_MIN  ((size_t)4 << 20)   /* bytes of all columns: one block */
+#define HUGE_ALIGN ((size_t)2 << 20)
+
+/* All columns in one block, offered to the kernel for huge pages: a long
+ * run then fills its columns through a few page faults instead of one per
+ * 4 kB page of every column (in a virtual machine each costs microseconds,
+ * which made storing the rows half the time of a one-mile run). */
+static int grow_block(result_t *r, size_t cap)
+{
+    size_t bytes = r->ncols * cap * sizeof(double);
+    void *mem;
+    double *b;
+    if (posix_memalign(&mem, HUGE_ALIGN, bytes) != 0)
+        return FL_ENOMEM;
+    b = mem;
+#ifdef MADV_HUGEPAGE
+    madvise(b, bytes, MADV_HUGEPAGE);    /* a hint: failure changes nothing */
+#endif
+    for (size_t j = 0; j < r->ncols; j++) {
+        double *c = b + j * cap;
+        if (r->nrows) memcpy(c, r->cols[j], r->nrows * sizeof *c);
+        if (!r->block) free(r->cols[j]);
+        r->cols[j] = c;
+    }
+    free(r->block);
+    r->block = b;
+    r->cap = cap;
+    return FL_OK;
+}
+
 static int grow_to(result_t *r, size_t cap)
 {
-    if (cap > (size_t)-1 / sizeof(double))
+    if (cap > (size_t)-1 / sizeof(double) / r->ncols)
         return FL_ENOMEM;
+    if (r->block || r->ncols * cap * sizeof(double) >= BLOCK_MIN)
+        return grow_block(r, cap);
     /* a column that grew before a later one failed keeps its larger block;
      * r->cap only changes once all have grown */
     for (size_t j = 0; j < r->ncols; j++) {

@@ -21,6 +21,7 @@ typedef struct result {
     size_t ncols, nrows, cap;
     char **names;        /* ncols owned strings */
     double **cols;       /* ncols arrays of cap doubles (none when streaming) */
+    void *block;         /* large tables: one allocation holding all columns */
     void *stream;        /* FILE * when streaming, else NULL */
     char *stream_path;   /* final path; rows go to stream_tmp until closed */
     char *stream_tmp;
