@@ -54,30 +54,42 @@ void l_callback_register(lua_State *L, const void *key, int idx)
     lua_pop(L, 1);
 }
 
+/* The call's name for a message: `what` is a format for its (at most two)
+ * arguments, applied only when a call fails.  Formatting every call cost
+ * more than the Lua call itself. */
+static const char *describe(char *buf, size_t n, const char *what,
+                            const double *args, int nargs)
+{
+    snprintf(buf, n, what, nargs > 0 ? args[0] : 0.0, nargs > 1 ? args[1] : 0.0);
+    return buf;
+}
+
 int l_callback_call(const void *key, const char *what, const double *args,
                     int nargs, double *res, int nres)
 {
     lua_State *L = l_callback_state();
+    char name[160];
     int top, i;
+#define WHAT describe(name, sizeof name, what, args, nargs)
     if (!L) {
-        l_callback_fail("%s: no Lua state to call the function in", what);
+        l_callback_fail("%s: no Lua state to call the function in", WHAT);
         return FL_ECALLBACK;
     }
     top = lua_gettop(L);
     if (!lua_checkstack(L, nargs + nres + 3)) {
-        l_callback_fail("%s: Lua stack overflow", what);
+        l_callback_fail("%s: Lua stack overflow", WHAT);
         return FL_ECALLBACK;
     }
     push_table(L);
     if (lua_rawgetp(L, -1, key) != LUA_TFUNCTION) {
         lua_settop(L, top);
-        l_callback_fail("%s: the function is gone", what);
+        l_callback_fail("%s: the function is gone", WHAT);
         return FL_ECALLBACK;
     }
     for (i = 0; i < nargs; i++) lua_pushnumber(L, args[i]);
     if (lua_pcall(L, nargs, nres, 0) != LUA_OK) {
         const char *err = lua_tostring(L, -1);
-        l_callback_fail("%s: the function failed: %s", what,
+        l_callback_fail("%s: the function failed: %s", WHAT,
                         err ? err : "(error object is not a string)");
         lua_settop(L, top);
         return FL_ECALLBACK;
@@ -86,13 +98,13 @@ int l_callback_call(const void *key, const char *what, const double *args,
         int idx = top + 2 + i;
         if (lua_type(L, idx) != LUA_TNUMBER) {
             l_callback_fail("%s: the function must return %d numbers, result %d is %s",
-                            what, nres, i + 1, luaL_typename(L, idx));
+                            WHAT, nres, i + 1, luaL_typename(L, idx));
             lua_settop(L, top);
             return FL_ECALLBACK;
         }
         res[i] = lua_tonumber(L, idx);
         if (!isfinite(res[i])) {
-            l_callback_fail("%s: the function returned %s as result %d", what,
+            l_callback_fail("%s: the function returned %s as result %d", WHAT,
                             isnan(res[i]) ? "nan" : "an infinite value", i + 1);
             lua_settop(L, top);
             return FL_ECALLBACK;
@@ -100,6 +112,7 @@ int l_callback_call(const void *key, const char *what, const double *args,
     }
     lua_settop(L, top);
     return FL_OK;
+#undef WHAT
 }
 
 int l_status_error(lua_State *L, const char *fn, int status, const char *where)

@@ -38,6 +38,8 @@ lua_State *l_callback_state(void);
  * C address, its key; l_callback_call runs it in l_callback_state() under
  * lua_pcall with nargs numbers and expects nres finite numbers back.  On
  * any failure it stores a message naming `what` and returns FL_ECALLBACK;
+ * `what` is a printf format for the (at most 2) arguments, such as
+ * "flange.profile.lua at u = %.9g", formatted only when the call fails;
  * l_callback_message() then gives that text (for simulate, steady...). */
 void l_callback_register(lua_State *L, const void *key, int idx);
 int l_callback_call(const void *key, const char *what, const double *args,

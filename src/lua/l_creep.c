@@ -110,11 +110,8 @@ static int l_creep_polach(lua_State *L)
 
 static int lua_creep_fn(void *ctx, double v, double N, double *F, double *dF)
 {
-    char what[80];
     double args[2] = { v, N }, res[2];
-    int st;
-    snprintf(what, sizeof what, "flange.creep.lua at v = %.9g, N = %.9g", v, N);
-    st = l_callback_call(ctx, what, args, 2, res, 2);
+    int st = l_callback_call(ctx, "flange.creep.lua at v = %.9g, N = %.9g", args, 2, res, 2);
     *F = res[0];
     *dF = res[1];
     return st;

@@ -91,11 +91,8 @@ static int l_profile_poly(lua_State *L)
 
 static int lua_profile_fn(void *ctx, double u, double *g, double *dg)
 {
-    char what[64];
     double res[2];
-    int st;
-    snprintf(what, sizeof what, "flange.profile.lua at u = %.9g", u);
-    st = l_callback_call(ctx, what, &u, 1, res, 2);
+    int st = l_callback_call(ctx, "flange.profile.lua at u = %.9g", &u, 1, res, 2);
     *g = res[0];
     *dg = res[1];
     return st;

@@ -125,9 +125,7 @@ track_t *l_track_check(lua_State *L, int idx, const char *fn, const char *field)
  * message, so no Lua error jumps through the core's frames. */
 static int force_callback(void *ctx, double s, double *P)
 {
-    char what[64];
-    snprintf(what, sizeof what, "P(s) at s = %.10g", s);
-    return l_callback_call(ctx, what, &s, 1, P, 1);
+    return l_callback_call(ctx, "P(s) at s = %.10g", &s, 1, P, 1);
 }
 
 static int has_field(lua_State *L, int t, const char *field)
