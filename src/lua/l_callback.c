@@ -115,8 +115,23 @@ int l_callback_call(const void *key, const char *what, const double *args,
 #undef WHAT
 }
 
+int l_interrupt_take(lua_State *L)
+{
+    if (!l_interrupted) return 0;
+    lua_sethook(L, NULL, 0, 0);
+    l_interrupted = 0;
+    return 1;
+}
+
 int l_status_error(lua_State *L, const char *fn, int status, const char *where)
 {
+    /* Ctrl-C also makes a callback fail (its Lua code is stopped by the
+     * shell's hook): either way the run was interrupted */
+    if ((status == FL_EINTR || status == FL_ECALLBACK) && l_interrupt_take(L))
+        status = FL_EINTR;
+    if (status == FL_EINTR)
+        return luaL_error(L, "%s: interrupted%s%s", fn, where && *where ? " " : "",
+                          where ? where : "");
     if (status == FL_ECALLBACK)
         return luaL_error(L, "%s", l_callback_message());
     return luaL_error(L, "%s: %s%s%s", fn, fl_strerror(status),

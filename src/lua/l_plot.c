@@ -389,13 +389,7 @@ static int run_plot(lua_State *L, int t, const char *fn)
     if (g.draw) {
         if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + OUTFILE_TMP_EXTRA, 0);
         int st = draw(&spec, &g, fn, tmp, msg, sizeof msg);
-        if (st == FL_EINTR && l_interrupted) {
-            /* the shell's SIGINT handler also set a hook to stop Lua code;
-             * it would fire in the error's message handler and replace
-             * this message with a bare "interrupted!" (as in simulate) */
-            lua_sethook(L, NULL, 0, 0);
-            l_interrupted = 0;
-        }
+        if (st == FL_EINTR) l_interrupt_take(L);
         if (st != FL_OK)
             luaL_error(L, "%s: %s", fn, msg);
     }

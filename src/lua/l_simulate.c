@@ -816,12 +816,7 @@ static int l_simulate(lua_State *L)
         result_stream_abort(box->r);
         fmt_num(sbuf, sizeof sbuf, rep.s);
         if (st == FL_EINTR) {
-            /* the shell's SIGINT handler also set a hook to stop Lua code;
-             * it would fire in the error's message handler and replace
-             * this message with a bare "interrupted!" */
-            if (l_interrupted)
-                lua_sethook(L, NULL, 0, 0);
-            l_interrupted = 0;
+            l_interrupt_take(L);
             return luaL_error(L, FN ": interrupted at s = %s", sbuf);
         }
         if (st == FL_EIO)

@@ -172,8 +172,14 @@ local SPECS = {
 
 if F.steady then
   SPECS[#SPECS + 1] = { fn = "flange.steady", call = function(o) return F.steady(truck, o) end,
-    good = { radius = 3000 }, fields = { radius = "radius", P = "finite" },
+    good = { radius = 3000, P = 0, tol = 1e-9, linear = false },
+    fields = { radius = "radius", P = "finite", tol = "positive", sat = "positive",
+               linear = "boolean" },
     required = { "radius" }, typo = "R" }
+  SPECS[#SPECS + 1] = { fn = "flange.sweep",
+    call = function(o) return F.sweep(truck, { radius = { 6000, 3000 } }, o) end,
+    good = { P = 0, stop = false }, fields = { P = "finite", tol = "positive", stop = "boolean" },
+    required = {}, typo = "stp" }
   SPECS[#SPECS + 1] = { fn = "flange.limit_radius",
     call = function(o) return F.limit_radius(truck, o) end,
     good = { from = 1000, to = 1e5 }, fields = { from = "positive", to = "positive" },
@@ -377,11 +383,27 @@ if F.steady then
   case("flange.steady", function() F.steady(truck) end, "flange.steady", "table", "no value")
   case("flange.sweep", function() F.sweep(cone, { radius = { 3000 } }) end, "flange.sweep",
        "a vehicle", "flange.Profile")
-  case("flange.sweep", function() F.sweep(truck, { radius = {} }) end, "flange.sweep", "radius")
-  case("flange.sweep", function() F.sweep(truck, { radius = { 3000, 0 } }) end, "flange.sweep",
-       "radius")
+  case("flange.sweep", function() F.sweep(truck, { radius = {} }) end, "flange.sweep",
+       "'radius'", "non-empty list")
+  case("flange.sweep", function() F.sweep(truck, { radius = 5 }) end, "flange.sweep",
+       "'radius'", "non-empty list", "got 5")
+  case("flange.sweep", function() F.sweep(truck) end, "flange.sweep", "{radius = {...}}", "got nil")
+  for _, v in ipairs { 0, 0 / 0, "a" } do
+    case("flange.sweep", function() F.sweep(truck, { radius = { 3000, v } }) end, "flange.sweep",
+         "'radius[2]'", "non-zero radius", "got " .. (shown(v) or tostring(v)))
+  end
+  case("flange.sweep", function() F.sweep(truck, { radius = { 3000, nil, 2000 } }) end,
+       "flange.sweep", "'radius[2]'", "got nil")
+  case("flange.sweep", function() F.sweep(truck, { radius = { 1 }, kR = { 1 } }) end,
+       "flange.sweep", "exactly one parameter")
+  case("flange.sweep", function() F.sweep(function() return 5 end, { kR = { 1, 2 } }, { radius = 3000 }) end,
+       "flange.sweep", "a vehicle", "got 5")
+  case("flange.steady", function() F.steady(truck, { radius = 3000, init = 5 }) end,
+       "flange.steady", "'init'", "a table", "got 5")
+  case("flange.steady", function() F.steady(truck, { radius = 3000, init = { y1 = 0 / 0 } }) end,
+       "flange.steady", "'init.y1'", "finite number", "got nan")
   case("flange.limit_radius", function() F.limit_radius(5) end, "flange.limit_radius",
-       "'vehicle'", "a vehicle", "got number")
+       "'vehicle'", "a vehicle", "got 5")
   case("flange.limit_radius", function() F.limit_radius(truck, { from = 2000, to = 1000 }) end,
        "flange.limit_radius", "'to'", "'from'")
 end

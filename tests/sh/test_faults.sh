@@ -1,8 +1,9 @@
 #!/bin/sh
 # Faults seen from the command line and at the real prompt (issue 9, items
 # 2 and 5): `flange script | head -1` is quiet; at the prompt, a run that
-# fails mid-way, Ctrl-C during simulate and during a plot each give their
-# message and leave the prompt working; and the session ends with no leak.
+# fails mid-way, Ctrl-C during simulate, sweep (also in a Lua creep law's
+# code) and a plot each give their message and leave the prompt working;
+# and the session ends with no leak.
 # Under `make check-sanitize` FLANGE is the ASan build, whose reports
 # (leaks included) go to files that must not appear.
 : "${FLANGE:=build/flange}"
@@ -58,6 +59,24 @@ keys C-c
 wait_for "Ctrl-C stops simulate with s" "flange.simulate: interrupted at s = [0-9]" 20
 keys 'print("after simulate", #flange.simulate(w, curve, {every = 100}))' Enter
 wait_for "the prompt works after it" "^after simulate *5$" 20
+
+# Ctrl-C during a sweep over a million radii, with a C law and with a Lua
+# law (whose Lua code the interrupt stops first)
+keys 'R = {} for i = 1, 1e6 do R[i] = 3000 + i end' Enter
+keys 'tr = flange.truck{wheelset = w, a = 51, kL = 2e4, kR = 5e6}' Enter
+keys 'print("sweeping") sw = flange.sweep(tr, {radius = R})' Enter
+wait_for "sweep started" "^sweeping$" 20
+sleep 0.3
+keys C-c
+wait_for "Ctrl-C stops sweep with R" "flange.sweep: interrupted at R = [0-9]" 20
+keys 'wl = flange.wheelset{r = 18, l = 29.75, W = 15000, profile = w.profile, creep = flange.creep.lua(function(v, N) return 1e6 * v, 1e6 end)}' Enter
+keys 'print("sweeping a Lua law") sw = flange.sweep(flange.truck{wheelset = wl, a = 51, kL = 2e4, kR = 5e6}, {radius = R})' Enter
+wait_for "sweep with a Lua law started" "^sweeping a Lua law$" 20
+sleep 0.3
+keys C-c
+wait_for "Ctrl-C in a Lua law stops sweep" "flange.sweep: interrupted at R = [0-9]" 20
+keys 'R = nil print("after sweep", flange.steady(tr, {radius = 3000}).y1 > 0)' Enter
+wait_for "the prompt works after it" "^after sweep *true$" 20
 
 # Ctrl-C during a plot: three million points keep gnuplot busy for seconds
 keys 'x = {} for i = 1, 3e6 do x[i] = i end print("plotting") flange.plot{{x = x, y = x}}' Enter
