@@ -255,7 +255,7 @@ static const char *sweep_param(lua_State *L, const char *fn, lua_Integer *count)
 
 /* The vehicle for the k-th value: the function's result or the vehicle. */
 static const vehicle_t *sweep_vehicle(lua_State *L, const char *fn, int builder,
-                                      double value)
+                                      const char *param, double value)
 {
     if (!builder) {
         lua_pushvalue(L, 1);
@@ -263,7 +263,12 @@ static const vehicle_t *sweep_vehicle(lua_State *L, const char *fn, int builder,
     }
     lua_pushvalue(L, 1);
     lua_pushnumber(L, value);
-    lua_call(L, 1, 1);
+    /* the builder's error, whatever its type, becomes sweep's message */
+    if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
+        const char *m = lua_tostring(L, -1);
+        if (!m) m = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, -1));
+        luaL_error(L, "%s: the function failed for %s = %f: %s", fn, param, value, m);
+    }
     return l_vehicle_check(L, -1, fn, "(the function's result)");
 }
 
@@ -311,7 +316,7 @@ static int l_steady_sweep(lua_State *L)
 
     buf = new_sweep_buffer(L);                     /* BUF */
     lua_rawgeti(L, LIST, 1);
-    v1 = sweep_vehicle(L, fn, builder, lua_tonumber(L, -1));
+    v1 = sweep_vehicle(L, fn, builder, param, lua_tonumber(L, -1));
     lua_remove(L, -2);                             /* VEH1 */
     read_solve_opts(L, opts, fn, v1, &so, init);
     *buf = sweep_result(L, by_radius ? NULL : param, v1);
@@ -328,7 +333,7 @@ static int l_steady_sweep(lua_State *L)
         value = lua_tonumber(L, -1);
         lua_pop(L, 1);
         R = by_radius ? value : fixed_R;
-        v = k == 1 ? v1 : sweep_vehicle(L, fn, builder, value);
+        v = k == 1 ? v1 : sweep_vehicle(L, fn, builder, param, value);
         if (v->naxles != v1->naxles)
             return luaL_error(L, "%s: the function returned a %s for %s = %f "
                               "but a %s for the first value", fn, axle_word(v),

@@ -398,6 +398,10 @@ if F.steady then
        "flange.sweep", "exactly one parameter")
   case("flange.sweep", function() F.sweep(function() return 5 end, { kR = { 1, 2 } }, { radius = 3000 }) end,
        "flange.sweep", "a vehicle", "got 5")
+  case("flange.sweep", function() F.sweep(function() error("no such truck") end, { kR = { 1 } }, { radius = 3000 }) end,
+       "flange.sweep", "the function failed for kR = 1", "no such truck")
+  case("flange.sweep", function() F.sweep(function() error({}) end, { kR = { 1 } }, { radius = 3000 }) end,
+       "flange.sweep", "the function failed for kR = 1", "error object is a table")
   case("flange.steady", function() F.steady(truck, { radius = 3000, init = 5 }) end,
        "flange.steady", "'init'", "a table", "got 5")
   case("flange.steady", function() F.steady(truck, { radius = 3000, init = { y1 = 0 / 0 } }) end,
