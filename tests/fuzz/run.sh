@@ -3,7 +3,8 @@
 #   1. replays the seeds tests/fuzz/corpus/<name> and the saved crash
 #      inputs tests/fuzz/regress/<name> once each;
 #   2. fuzzes for FUZZ_SECONDS (default 60) with a work corpus kept in
-#      $BUILD/corpus/<name> (the seeds and regressions are read, not written).
+#      $BUILD/corpus/<name>, or under FUZZ_WORK if set (the seeds and
+#      regressions are read, not written).
 # A crash input is written to tests/fuzz/crashes/<name>-crash-<sha1>; move
 # it to tests/fuzz/regress/<name>/ with a telling name once it is fixed.
 # Extra libFuzzer options for one harness: tests/fuzz/fuzz_<name>.options.
@@ -17,7 +18,7 @@ for bin in "$build"/fuzz/fuzz_*; do
     [ -x "$bin" ] || continue
     name=${bin##*/fuzz_}
     seeds=tests/fuzz/corpus/$name regress=tests/fuzz/regress/$name
-    work=$build/corpus/$name log=$build/fuzz/$name.log
+    work=${FUZZ_WORK:-$build/corpus}/$name log=$build/fuzz/$name.log
     opts=$(cat "tests/fuzz/fuzz_$name.options" 2>/dev/null)
     mkdir -p "$work" "$seeds" "$regress"
     # shellcheck disable=SC2086
