@@ -302,7 +302,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
     plot_script(&text, spec, g->output ? tmp : NULL);
     if (text.failed) {
         plot_text_free(&text);
-        if (g->output) unlink(tmp);
+        if (g->output) outfile_discard(tmp);
         snprintf(msg, msglen, "out of memory");
         return FL_ENOMEM;
     }
@@ -324,7 +324,7 @@ static int draw(const plot_spec_t *spec, const struct target *g, const char *fn,
         plot_failure(msg, msglen, prog, &r, g->script);
     }
     if (status != FL_OK) {
-        if (g->output) unlink(tmp);
+        if (g->output) outfile_discard(tmp);
     } else if (r.errlen) {
         pass_warnings(fn, &r);
     }
@@ -387,8 +387,10 @@ static int run_plot(lua_State *L, int t, const char *fn)
                        st == FL_ENOMEM ? "out of memory" : strerror(errno));
     }
     if (g.draw) {
-        if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + 8, 0);
-        if (draw(&spec, &g, fn, tmp, msg, sizeof msg) != FL_OK)
+        if (g.output) tmp = lua_newuserdatauv(L, strlen(g.output) + OUTFILE_TMP_EXTRA, 0);
+        int st = draw(&spec, &g, fn, tmp, msg, sizeof msg);
+        if (st == FL_EINTR) l_interrupt_take(L);
+        if (st != FL_OK)
             luaL_error(L, "%s: %s", fn, msg);
     }
     if (g.output && g.draw)
@@ -448,6 +450,9 @@ static void push_label(lua_State *L, int names, int count)
 /* res:columns(), pushed: the result's column names in order. */
 static int push_columns(lua_State *L, const char *fn)
 {
+    /* a real result must still hold its rows (not closed); stand-ins with
+     * the same interface are welcome */
+    if (luaL_testudata(L, 1, L_RESULT_MT)) l_result_check(L, 1, fn);
     if ((lua_type(L, 1) != LUA_TUSERDATA && lua_type(L, 1) != LUA_TTABLE) ||
         lua_getfield(L, 1, "columns") != LUA_TFUNCTION)
         luaL_error(L, "%s: call it as res:plot{...} on a result, got %s for res",

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "lua/l_common.h"
 #include "model/status.h"
@@ -91,6 +92,29 @@ static int l_result_gc(lua_State *L)
     return 0;
 }
 
+/* Positional arguments of the methods, with messages that name the
+ * method and the argument (luaL_check* would say "bad argument #2 to '?'"
+ * when the method is called through a local). */
+static const char *arg_string(lua_State *L, int idx, const char *fn, const char *name,
+                              const char *what)
+{
+    if (lua_type(L, idx) != LUA_TSTRING)
+        luaL_error(L, "%s: argument '%s' must be %s, got %s", fn, name, what,
+                   l_typename(L, idx));
+    return lua_tostring(L, idx);
+}
+
+static lua_Integer arg_integer(lua_State *L, int idx, const char *fn, const char *name)
+{
+    int isint;
+    lua_Integer i = lua_tointegerx(L, idx, &isint);
+    if (!isint || lua_type(L, idx) != LUA_TNUMBER)
+        luaL_error(L, "%s: argument '%s' must be an integer, got %s", fn, name,
+                   lua_type(L, idx) == LUA_TNUMBER ? lua_tostring(L, idx)
+                                                   : l_typename(L, idx));
+    return i;
+}
+
 static const char *key_name(const result_t *r)
 {
     return r->names[0];
@@ -140,11 +164,13 @@ static int push_column(lua_State *L, int self, const result_t *r, long j)
 
 static int l_result_index(lua_State *L)
 {
-    result_t *r = l_result_check(L, 1, "flange.Result");
+    result_t *r;
     const char *k;
     long j;
+    /* methods first: on a closed result each says so under its own name */
     if (l_push_method(L, 1, 2))
         return 1;
+    r = l_result_check(L, 1, "flange.Result");
     if (lua_type(L, 2) != LUA_TSTRING)
         return luaL_error(L, "flange.Result: index with a column name, got %s "
                           "(rows are res:row(i))", luaL_typename(L, 2));
@@ -187,7 +213,7 @@ static void push_row(lua_State *L, const result_t *r, size_t i)
 static int l_result_row(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:row");
-    lua_Integer i = luaL_checkinteger(L, 2);
+    lua_Integer i = arg_integer(L, 2, "Result:row", "i");
     if (i < 1 || (lua_Unsigned)i > r->nrows)
         return luaL_error(L, "Result:row: row %I out of range 1..%I", i,
                           (lua_Integer)r->nrows);
@@ -218,7 +244,7 @@ static int l_result_last(lua_State *L)
 static int l_result_at(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:at");
-    double s = luaL_checknumber(L, 2), lo, hi, t;
+    double s = l_arg_number(L, 2, "Result:at", "s", L_REQUIRED, 0), lo, hi, t;
     const double *k;
     size_t a, b;
     int order;
@@ -264,7 +290,7 @@ static int l_result_at(lua_State *L)
 static int extreme(lua_State *L, int want_max, const char *fn)
 {
     result_t *r = l_result_check(L, 1, fn);
-    long j = check_column(L, r, fn, luaL_checkstring(L, 2));
+    long j = check_column(L, r, fn, arg_string(L, 2, fn, "name", "a column name"));
     const result_stat_t *st = &result_stats(r)[j];
     double v = want_max ? st->max : st->min;
     if (isnan(v)) {
@@ -283,13 +309,15 @@ static int l_result_min(lua_State *L) { return extreme(L, 0, "Result:min"); }
 static int l_result_write(lua_State *L)
 {
     result_t *r = l_result_check(L, 1, "Result:write");
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = arg_string(L, 2, "Result:write", "path", "a file name");
     const char **names = NULL;
     size_t n = 0;
     char err[1024];
     int st;
     if (!lua_isnoneornil(L, 3)) {
-        luaL_checktype(L, 3, LUA_TTABLE);
+        if (lua_type(L, 3) != LUA_TTABLE)
+            return luaL_error(L, "Result:write: argument 'columns' must be a list of "
+                              "column names, got %s", l_typename(L, 3));
         n = (size_t)lua_rawlen(L, 3);
         if (n == 0)
             return luaL_error(L, "Result:write: the list of columns is empty");
@@ -634,6 +662,48 @@ static void set_label(result_t *r, const integ_opts_t *o)
     result_set_label(r, buf);
 }
 
+/* A step or an output spacing below the resolution of s would never
+ * advance it (from + k*every == from): the run would loop, piling up rows,
+ * until the memory ran out.  1e-12 of the largest |s| is far finer than any
+ * study needs and well above the rounding of s. */
+static void check_spacing(lua_State *L, const integ_opts_t *o)
+{
+    double span = fmax(fmax(fabs(o->from), fabs(o->to)), o->to - o->from);
+    double least = 1e-12 * span;
+    const char *field = NULL;
+    double v = 0;
+    char msg[256];
+    if (o->step < least) field = "step", v = o->step;
+    else if (o->every > 0 && o->every < least) field = "every", v = o->every;
+    if (!field) return;
+    snprintf(msg, sizeof msg, "field '%s' (%g) is too small for s from %.10g to %.10g: "
+             "it must be at least %g (1e-12 of the largest |s|), or s would not advance",
+             field, v, o->from, o->to, least);
+    luaL_error(L, FN ": %s", msg);
+}
+
+/* Rows kept in memory must fit: more than half the machine's memory is an
+ * error now rather than the system killing the process later.  (Only
+ * when the count is known: fixed steps, or every > 0.) */
+static void check_memory(lua_State *L, const integ_opts_t *o, size_t ncols)
+{
+    double spacing = o->every > 0 ? o->every : o->method == INTEG_RK4 ? o->step : 0;
+    double rows, bytes, limit = 4.0 * (1 << 30);
+    long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+    if (!(spacing > 0)) return;
+    if (pages > 0 && psize > 0) limit = 0.5 * (double)pages * (double)psize;
+    rows = (o->to - o->from) / spacing + 2;
+    bytes = rows * (double)ncols * sizeof(double);
+    if (bytes > limit) {
+        char msg[256];
+        snprintf(msg, sizeof msg, "%.3g output rows of %d columns would take %.3g GB of "
+                 "memory, more than half of this machine's %.3g GB: give a larger "
+                 "'every' or stream the rows to a file with write =",
+                 rows, (int)ncols, bytes / 1e9, 2 * limit / 1e9);
+        luaL_error(L, FN ": %s", msg);
+    }
+}
+
 static int l_simulate(lua_State *L)
 {
     static const char *const fields[] = {
@@ -683,6 +753,8 @@ static int l_simulate(lua_State *L)
         return l_field_error(L, FN, "write", "a file name", -1);
     }
 
+    check_spacing(L, &o);
+
     /* the run's state lives in a userdata: freed by the GC on any error */
     c = lua_newuserdatauv(L, sizeof *c, 0);         /* index 4 */
     memset(c, 0, sizeof *c);
@@ -695,6 +767,15 @@ static int l_simulate(lua_State *L)
     if (c->dim > 4 || c->nch + 1 > sizeof c->row / sizeof c->row[0])
         return luaL_error(L, FN ": internal error: too many channels");
     read_init(L, 3, &c->v, trk, o.from, x);
+    /* a start beyond the yaw guard would fail at once, blamed on RK4 */
+    for (int i = 0; i < c->v.naxles; i++)
+        if (fabs(x[2 * i + 1]) > c->v.psi_max) {
+            fmt_num(sbuf, sizeof sbuf, o.from);
+            return luaL_error(L, FN ": at s = %s: field 'init' starts beyond the small-angle "
+                              "limit: |psi%d| = %f > psi_max = %f (give psi_max = to raise it)",
+                              sbuf, i + 1, fabs(x[2 * i + 1]), c->v.psi_max);
+        }
+    if (!wpath) check_memory(L, &o, c->nch + 1);
 
     /* the result: s, then the vehicle's channels */
     names = lua_newuserdatauv(L, (c->nch + 1) * sizeof *names, 0);
@@ -735,21 +816,21 @@ static int l_simulate(lua_State *L)
         result_stream_abort(box->r);
         fmt_num(sbuf, sizeof sbuf, rep.s);
         if (st == FL_EINTR) {
-            /* the shell's SIGINT handler also set a hook to stop Lua code;
-             * it would fire in the error's message handler and replace
-             * this message with a bare "interrupted!" */
-            if (l_interrupted)
-                lua_sethook(L, NULL, 0, 0);
-            l_interrupted = 0;
+            l_interrupt_take(L);
             return luaL_error(L, FN ": interrupted at s = %s", sbuf);
         }
         if (st == FL_EIO)
             why = lua_pushfstring(L, "cannot write '%s': %s", wpath ? wpath : "?",
                                   strerror(box->r->stream_errno));
-        else if (st == FL_ESTEP)
-            why = lua_pushfstring(L, "%s (step %f below hmin; the problem may be "
-                                  "stiff: try method = \"bsimp\" or \"msbdf\")",
-                                  fl_strerror(st), rep.h);
+        else if (st == FL_ESTEP) {
+            double hmin = o.hmin > 0 ? o.hmin : INTEG_HMIN_REL * fmax(1.0, o.to - o.from);
+            char buf[320];
+            snprintf(buf, sizeof buf, "%s: the step %.3g is below hmin = %.3g, so the "
+                     "tolerance rtol = %.3g, atol = %.3g cannot be met here (loosen it, "
+                     "or, if the problem is stiff, try method = \"bsimp\" or \"msbdf\")",
+                     fl_strerror(st), rep.h, hmin, o.rtol, o.atol);
+            why = lua_pushstring(L, buf);
+        }
         else if (st == FL_ECALLBACK)
             why = lua_pushfstring(L, "%s: %s", fl_strerror(st), callback_message(trk));
         else {
