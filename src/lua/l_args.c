@@ -1,9 +1,12 @@
 /* Reading named fields from constructor tables, with the error messages
  * that API.md promises. */
+#include <errno.h>
 #include <math.h>
 #include <string.h>
 
 #include "lua/l_common.h"
+#include "model/status.h"
+#include "outfile.h"
 
 const char *l_typename(lua_State *L, int idx)
 {
@@ -150,4 +153,38 @@ int l_get_boolean(lua_State *L, int t, const char *fn, const char *field, int de
     v = lua_toboolean(L, -1);
     lua_pop(L, 1);
     return v;
+}
+
+const char *l_push_outpath(lua_State *L, const char *fn, const char *path,
+                           int make_dir)
+{
+    int top = lua_gettop(L);
+    const char *dir = NULL;
+    if (path[0] != '/' &&
+        lua_getfield(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE) == LUA_TTABLE &&
+        lua_getfield(L, -1, "flange") == LUA_TTABLE &&
+        lua_getfield(L, -1, "config") == LUA_TTABLE) {
+        int ty = lua_getfield(L, -1, "outdir");
+        if (ty == LUA_TSTRING)
+            dir = lua_tostring(L, -1);
+        else if (ty != LUA_TNIL)
+            luaL_error(L, "flange.config.outdir must be a string, got %s",
+                       l_typename(L, -1));
+    }
+    if (dir && *dir) {
+        if (make_dir && outfile_mkdirs(dir) != FL_OK)
+            luaL_error(L, "%s: cannot make the output directory '%s': %s",
+                       fn, dir, strerror(errno));
+        lua_pushfstring(L, "%s%s%s", dir,
+                        dir[strlen(dir) - 1] == '/' ? "" : "/", path);
+    } else {
+        lua_pushstring(L, path);
+    }
+    /* keep only the new string above what was there (dir stays alive in
+     * the config table) */
+    if (lua_gettop(L) > top + 1) {
+        lua_replace(L, top + 1);
+        lua_settop(L, top + 1);
+    }
+    return lua_tostring(L, -1);
 }

@@ -129,6 +129,12 @@ int l_get_boolean(lua_State *L, int t, const char *fn, const char *field, int de
  * actual value at idx. */
 int l_field_error(lua_State *L, const char *fn, const char *field,
                   const char *expected, int idx);
+/* Push the path a user's output path means: relative to
+ * flange.config.outdir when that is set (made first when make_dir), else
+ * as given.  Exactly one value is pushed; a non-string outdir is an error
+ * naming fn. */
+const char *l_push_outpath(lua_State *L, const char *fn, const char *path,
+                           int make_dir);
 /* A readable name of the value's type, using __name for userdata. */
 const char *l_typename(lua_State *L, int idx);
 

@@ -164,22 +164,6 @@ static const char *config_string(lua_State *L, const char *key)
     return s;   /* on the stack */
 }
 
-/* path under flange.config.outdir when relative (pushed); the directory is
- * made when missing. */
-static const char *place(lua_State *L, const char *fn, const char *path)
-{
-    const char *dir = config_string(L, "outdir");
-    if (!dir || !*dir || path[0] == '/') {
-        lua_pushstring(L, path);
-        return lua_tostring(L, -1);
-    }
-    if (outfile_mkdirs(dir) != FL_OK)
-        luaL_error(L, "%s: cannot make the output directory '%s': %s", fn,
-                   dir, strerror(errno));
-    return lua_pushfstring(L, "%s%s%s", dir,
-                           dir[strlen(dir) - 1] == '/' ? "" : "/", path);
-}
-
 /* A file name not yet taken: plot-1.png, plot-2.png, ... (pushed). */
 static const char *fresh_name(lua_State *L, const char *fn, plot_term_t term)
 {
@@ -187,7 +171,7 @@ static const char *fresh_name(lua_State *L, const char *fn, plot_term_t term)
     for (int k = 1; k < 100000; k++) {
         const char *p;
         lua_pushfstring(L, "plot-%d.%s", k, plot_term_ext(term));
-        p = place(L, fn, lua_tostring(L, -1));
+        p = l_push_outpath(L, fn, lua_tostring(L, -1), 1);
         lua_remove(L, -2);
         if (stat(p, &st) < 0 && errno == ENOENT) return p;
         lua_pop(L, 1);
@@ -215,7 +199,7 @@ static void choose_target(lua_State *L, int t, const char *fn, struct target *g)
                    term_list, tname);
     g->draw = asked != PLOT_NONE;
     g->output = NULL;
-    g->script = script && *script ? place(L, fn, script) : NULL;
+    g->script = script && *script ? l_push_outpath(L, fn, script, 1) : NULL;
     if (script && !*script)
         luaL_error(L, "%s: field 'script' must be a file name, got ''", fn);
     if (out) {
@@ -229,7 +213,7 @@ static void choose_target(lua_State *L, int t, const char *fn, struct target *g)
             luaL_error(L, "%s: output '%s' does not end in .%s (terminal = '%s')",
                        fn, out, plot_term_ext(asked), tname);
         g->term = ext >= 0 ? ext : asked;
-        g->output = place(L, fn, out);
+        g->output = l_push_outpath(L, fn, out, 1);
         return;
     }
     if (asked < 0) {

@@ -19,34 +19,6 @@
 
 #define FN "flange.simulate"
 
-/* ---- paths: relative outputs go to flange.config.outdir ---- */
-
-/* Push the path to use for a user's path p: relative to
- * flange.config.outdir when that is set. */
-static const char *push_outpath(lua_State *L, const char *p)
-{
-    int top = lua_gettop(L);
-    const char *dir = NULL;
-    if (p[0] != '/' &&
-        lua_getfield(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE) == LUA_TTABLE &&
-        lua_getfield(L, -1, "flange") == LUA_TTABLE &&
-        lua_getfield(L, -1, "config") == LUA_TTABLE &&
-        lua_getfield(L, -1, "outdir") == LUA_TSTRING)
-        dir = lua_tostring(L, -1);
-    if (dir && dir[0]) {
-        size_t n = strlen(dir);
-        lua_pushfstring(L, "%s%s%s", dir, dir[n - 1] == '/' ? "" : "/", p);
-    } else {
-        lua_pushstring(L, p);
-    }
-    /* keep only the new string above what was there */
-    if (lua_gettop(L) > top + 1) {
-        lua_replace(L, top + 1);
-        lua_settop(L, top + 1);
-    }
-    return lua_tostring(L, -1);
-}
-
 /* ---- the Result type ---- */
 
 typedef struct l_result {
@@ -335,7 +307,7 @@ static int l_result_write(lua_State *L)
     }
     if (result_streamed(r))
         no_rows_in_memory(L, r, "Result:write");
-    path = push_outpath(L, path);
+    path = l_push_outpath(L, "Result:write", path, 0);
     st = result_write(r, path, names, n, err, sizeof err);
     if (st != FL_OK)
         return luaL_error(L, "Result:write: %s", err);
@@ -788,7 +760,7 @@ static int l_simulate(lua_State *L)
     c->res = box->r;
     set_label(box->r, &o);
     if (wpath) {
-        wpath = push_outpath(L, wpath);
+        wpath = l_push_outpath(L, FN, wpath, 0);
         if (result_stream_open(box->r, wpath, err, sizeof err) != FL_OK)
             return luaL_error(L, FN ": field 'write': %s", err);
     } else {
