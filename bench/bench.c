@@ -859,7 +859,7 @@ static int sec_run(void)
     {
         static const struct { const char *fig, *opts, *note; } pk[] = {
             { "one-mile curve entry, RK4: peak memory", "{step = 1}",
-              "whole flange process (VmHWM); every = 1: 63361 rows x 62 columns" },
+              "whole flange process (VmHWM); every = 1: 63361 rows x 62 columns, 44 stored" },
             { "one-mile curve entry, RK4, every 12 in: peak memory",
               "{step = 1, every = 12}", "5281 rows" },
             { "one-mile curve entry, RK4, write = file: peak memory",

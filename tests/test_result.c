@@ -504,6 +504,94 @@ static void lua_result_from_other_producer(void **state)
     lua_close(L);   /* frees the result with the userdata */
 }
 
+/* A derived table: key k and value a stored, b = scale * a and c = a * a
+ * computed.  Columns, rows, statistics, files and streaming all show the
+ * computed values, the cache follows appended rows, and memory holds
+ * only the stored values. */
+static void square(const void *ctx, const double *st, double *row)
+{
+    row[0] = st[0];
+    row[1] = *(const double *)ctx * st[1];
+    row[2] = st[1];
+    row[3] = st[1] * st[1];
+}
+
+static void derived(void **state)
+{
+    static const char *const nm[] = { "k", "b", "a", "c" };
+    static const long src[] = { 0, -1, 1, -1 };
+    static const long bad0[] = { 1, -1, 0, -1 }, bad2[] = { 0, -1, 2, -1 };
+    double scale = 3, row[4], stored[2];
+    const double *b, *c;
+    const result_stat_t *st;
+    result_t *r, *str;
+    char err[512], *x, *y;
+    (void)state;
+    /* the key must be stored; sources must exist */
+    assert_null(result_new_derived(nm, 4, 2, bad0, square, &scale, sizeof scale));
+    assert_null(result_new_derived(nm, 4, 2, bad2, square, &scale, sizeof scale));
+    assert_null(result_new_derived(nm, 4, 5, src, square, &scale, sizeof scale));
+    r = result_new_derived(nm, 4, 2, src, square, &scale, sizeof scale);
+    assert_non_null(r);
+    scale = 100;                   /* the table keeps its own copy */
+    for (int i = 0; i < 1000; i++) {
+        stored[0] = i;
+        stored[1] = i - 500.5;
+        assert_int_equal(result_append(r, stored), FL_OK);
+    }
+    b = result_col(r, "b");
+    c = result_col(r, "c");
+    assert_non_null(b);
+    assert_non_null(c);
+    for (int i = 0; i < 1000; i++) {
+        assert_true(b[i] == 3 * (i - 500.5));
+        assert_true(c[i] == (i - 500.5) * (i - 500.5));
+        assert_true(result_col(r, "a")[i] == i - 500.5);
+    }
+    assert_int_equal(r->nstored, 2);
+    assert_int_equal(r->cap, 1024);   /* 2 stored columns of the cap, not 4 */
+    result_row(r, 10, row);
+    assert_true(row[0] == 10 && row[1] == 3 * -490.5 && row[2] == -490.5 &&
+                row[3] == 490.5 * 490.5);
+    st = result_stats(r);
+    assert_true(st[3].max == 500.5 * 500.5 && st[3].imax == 0);
+    assert_true(st[3].min == 0.25 && (st[3].imin == 500 || st[3].imin == 501));
+    assert_true(st[1].min == 3 * -500.5 && st[1].max == 3 * 498.5);
+    /* rows appended after a column was read reach its cache */
+    stored[0] = 1000;
+    stored[1] = 7;
+    assert_int_equal(result_append(r, stored), FL_OK);
+    c = result_col(r, "c");
+    assert_true(c[1000] == 49 && c[999] == 498.5 * 498.5);
+    assert_true(result_stats(r)[1].imax == 999);
+    /* a streamed copy writes the same bytes as the in-memory file */
+    assert_int_equal(result_write(r, in_dir("d.csv"), NULL, 0, err, sizeof err), FL_OK);
+    str = result_new_derived(nm, 4, 2, src, square, &(double){ 3 }, sizeof(double));
+    assert_int_equal(result_stream_open(str, in_dir("ds.csv"), err, sizeof err), FL_OK);
+    for (size_t i = 0; i < r->nrows; i++) {
+        stored[0] = result_col(r, "k")[i];
+        stored[1] = result_col(r, "a")[i];
+        assert_int_equal(result_append(str, stored), FL_OK);
+    }
+    assert_int_equal(result_stream_close(str, err, sizeof err), FL_OK);
+    x = slurp(in_dir("d.csv"));
+    y = slurp(in_dir("ds.csv"));
+    assert_string_equal(x, y);
+    assert_non_null(strstr(x, "k,b,a,c\n0,-1501.5,-500.5,250500.25\n"));
+    assert_true(str->last[3] == 49 && result_stats(str)[3].max == 500.5 * 500.5);
+    free(x);
+    free(y);
+    /* named columns, derived among them */
+    assert_int_equal(result_write(r, in_dir("n.csv"), (const char *[]){ "c", "k" }, 2,
+                                  err, sizeof err), FL_OK);
+    x = slurp(in_dir("n.csv"));
+    assert_non_null(strstr(x, "c,k\n250500.25,0\n"));
+    free(x);
+    result_free(str);
+    result_free(r);
+    clear_dir();
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -519,6 +607,7 @@ int main(void)
         cmocka_unit_test(streaming),
         cmocka_unit_test(stream_abort_and_failure),
         cmocka_unit_test(lua_result_from_other_producer),
+        cmocka_unit_test(derived),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -341,6 +341,53 @@ static void test_channels(void **state)
     fixture_free(&fx);
 }
 
+/* The stored half of the channels and its expansion: every channel either
+ * copies a stored value or is computed, the expansion is what
+ * vehicle_channels_fill writes, bit for bit, and the stored values are the
+ * state's own (y2 is axle 2's y, the slopes are the contact's). */
+static void test_stored_channels(void **state)
+{
+    fixture_t fx;
+    vehicle_state_t st = { 0 };
+    double x[4] = { 0.45, 0.004, 0.2, -0.003 }, row[64], full[64], stored[64];
+    vehicle_expand_t xp;
+    (void)state;
+    fixture_init(&fx, flanged_poly(), law_make(CREEP_COOPERRIDER, WS_F, WS_F, 0.25), 1 / 600.0);
+    assert_int_equal(vehicle_stored_count(1), 20);
+    assert_int_equal(vehicle_stored_count(2), 43);
+    for (int n = 1; n <= 2; n++) {
+        const vehicle_t *v = n == 1 ? &fx.single : &fx.truck;
+        size_t nst = vehicle_stored_count(n), ncomp = 0;
+        int used[64] = { 0 };
+        assert_int_equal(vehicle_evaluate(v, fx.trk, 0, x, &st), FL_OK);
+        memset(stored, 0, sizeof stored);
+        stored[nst] = 12345;
+        vehicle_stored_fill(v, &st, stored);
+        NEAR(stored[nst], 12345, 0, "stored_fill writes exactly stored_count values");
+        vehicle_expand_init(v, &xp);
+        vehicle_channels_expand(&xp, stored, row);
+        vehicle_channels_fill(v, &st, full);
+        assert_memory_equal(row, full, vehicle_nchannels(v) * sizeof *row);
+        for (size_t i = 0; i < vehicle_nchannels(v); i++) {
+            long k = vehicle_channel_stored(n, i);
+            if (k < 0) { ncomp++; continue; }
+            assert_true((size_t)k < nst);
+            assert_false(used[k]);
+            used[k] = 1;
+            assert_memory_equal(&stored[k], &row[i], sizeof *row);
+        }
+        /* wear, adh, L, LV, nadal, phi computed per axle; t1 t2 stored unseen */
+        assert_int_equal(ncomp, 11 * (size_t)n);
+        assert_int_equal(vehicle_nchannels(v) - ncomp, nst - 2 * (size_t)n);
+        assert_int_equal(vehicle_channel_stored(n, vehicle_nchannels(v)), -1);
+    }
+    NEAR(stored[vehicle_channel_stored(2, (size_t)channel(&fx.truck, "y2"))], 0.2, 0, "y2");
+    NEAR(stored[vehicle_channel_stored(2, (size_t)channel(&fx.truck, "psi1"))], 0.004, 0, "psi1");
+    NEAR(stored[3 + 2 * 20 - 2], st.ax[1].geom.t1, 0, "axle 2 slope t1");
+    NEAR(stored[3 + 2 * 20 - 1], st.ax[1].geom.t2, 0, "axle 2 slope t2");
+    fixture_free(&fx);
+}
+
 /* A frame force on a free wheelset acts on the axle itself; on a truck it
  * is shared: the steady linear free wheelset under P balances Fg = P. */
 static void test_free_wheelset_carries_P(void **state)
@@ -397,6 +444,7 @@ int main(void)
         cmocka_unit_test(test_unsprung_truck_is_two_free_wheelsets),
         cmocka_unit_test(test_guards),
         cmocka_unit_test(test_channels),
+        cmocka_unit_test(test_stored_channels),
         cmocka_unit_test(test_free_wheelset_carries_P),
         cmocka_unit_test(test_nothing_allocates),
     };

@@ -115,17 +115,20 @@ static long check_column(lua_State *L, const result_t *r, const char *fn,
 }
 
 /* res.y1: the column as a Lua array, built once and cached. */
-static int push_column(lua_State *L, int self, const result_t *r, long j)
+static int push_column(lua_State *L, int self, result_t *r, long j)
 {
+    const double *c;
     lua_getiuservalue(L, self, 1);
     if (lua_getfield(L, -1, r->names[j]) == LUA_TTABLE) {
         lua_remove(L, -2);
         return 1;
     }
     lua_pop(L, 1);
+    if (!(c = result_column(r, (size_t)j)))
+        return luaL_error(L, "flange.Result: out of memory for column '%s'", r->names[j]);
     lua_createtable(L, r->nrows > INT_MAX ? INT_MAX : (int)r->nrows, 0);
     for (size_t i = 0; i < r->nrows; i++) {
-        lua_pushnumber(L, r->cols[j][i]);
+        lua_pushnumber(L, c[i]);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
     }
     lua_pushvalue(L, -1);
@@ -173,13 +176,10 @@ static void push_row_values(lua_State *L, const result_t *r, const double *v)
     }
 }
 
-static void push_row(lua_State *L, const result_t *r, size_t i)
+static void push_row(lua_State *L, result_t *r, size_t i)
 {
-    lua_createtable(L, 0, (int)r->ncols);
-    for (size_t j = 0; j < r->ncols; j++) {
-        lua_pushnumber(L, r->cols[j][i]);
-        lua_setfield(L, -2, r->names[j]);
-    }
+    result_row(r, i, r->xrow);
+    push_row_values(L, r, r->xrow);
 }
 
 static int l_result_row(lua_State *L)
@@ -227,7 +227,7 @@ static int l_result_at(lua_State *L)
     order = result_key_order(r);
     if (order == 0)
         return luaL_error(L, "Result:at: column '%s' is not monotonic", key_name(r));
-    k = r->cols[0];
+    k = result_column(r, 0);
     lo = fmin(k[0], k[r->nrows - 1]);
     hi = fmax(k[0], k[r->nrows - 1]);
     if (!(s >= lo && s <= hi))
@@ -249,11 +249,16 @@ static int l_result_at(lua_State *L)
         return 1;
     }
     t = (s - k[a]) / (k[b] - k[a]);
-    lua_createtable(L, 0, (int)r->ncols);
-    for (size_t j = 0; j < r->ncols; j++) {
-        const double *c = r->cols[j];
-        lua_pushnumber(L, j == 0 ? s : c[a] + t * (c[b] - c[a]));
-        lua_setfield(L, -2, r->names[j]);
+    {
+        /* rows a and b side by side in a scratch userdata */
+        double *ra = lua_newuserdatauv(L, 2 * r->ncols * sizeof *ra, 0), *rb = ra + r->ncols;
+        result_row(r, a, ra);
+        result_row(r, b, rb);
+        lua_createtable(L, 0, (int)r->ncols);
+        for (size_t j = 0; j < r->ncols; j++) {
+            lua_pushnumber(L, j == 0 ? s : ra[j] + t * (rb[j] - ra[j]));
+            lua_setfield(L, -2, r->names[j]);
+        }
     }
     return 1;
 }
@@ -388,8 +393,8 @@ static int l_result_tostring(lua_State *L)
     if (r->nrows) {
         /* a streamed result keeps no first row: its key's range instead */
         snprintf(line, sizeof line, ", %s from %.10g to %.10g", key_name(r),
-                 result_streamed(r) ? st[0].min : r->cols[0][0],
-                 result_streamed(r) ? st[0].max : r->cols[0][r->nrows - 1]);
+                 result_streamed(r) ? st[0].min : r->store[0][0],
+                 result_streamed(r) ? st[0].max : r->store[0][r->nrows - 1]);
         luaL_addstring(&b, line);
     }
     if (r->label) {
@@ -493,8 +498,16 @@ static int sim_out(double s, const double *x, void *ctx)
     if (st != FL_OK)
         return st;
     c->row[0] = s;
-    vehicle_channels_fill(&c->v, &c->st, c->row + 1);
+    vehicle_stored_fill(&c->v, &c->st, c->row + 1);
     return result_append(c->res, c->row);
+}
+
+/* A run's rows store s and the vehicle's stored values; the result
+ * expands them to s and all the channels. */
+static void sim_expand(const void *ctx, const double *stored, double *row)
+{
+    row[0] = stored[0];
+    vehicle_channels_expand(ctx, stored + 1, row + 1);
 }
 
 static const char *const init_fields[] = { "y1", "psi1", "y2", "psi2", NULL };
@@ -668,7 +681,7 @@ static void check_memory(lua_State *L, const integ_opts_t *o, size_t ncols)
     bytes = rows * (double)ncols * sizeof(double);
     if (bytes > limit) {
         char msg[256];
-        snprintf(msg, sizeof msg, "%.3g output rows of %d columns would take %.3g GB of "
+        snprintf(msg, sizeof msg, "%.3g output rows of %d stored values would take %.3g GB of "
                  "memory, more than half of this machine's %.3g GB: give a larger "
                  "'every' or stream the rows to a file with write =",
                  rows, (int)ncols, bytes / 1e9, 2 * limit / 1e9);
@@ -689,6 +702,8 @@ static int l_simulate(lua_State *L)
     const char *mname, *wpath = NULL;
     double x[4];
     const char **names;
+    long *src;
+    vehicle_expand_t xp;
     l_result_t *box;
     sim_t *c;
     struct timespec t0, t1;
@@ -747,15 +762,24 @@ static int l_simulate(lua_State *L)
                               "limit: |psi%d| = %f > psi_max = %f (give psi_max = to raise it)",
                               sbuf, i + 1, fabs(x[2 * i + 1]), c->v.psi_max);
         }
-    if (!wpath) check_memory(L, &o, c->nch + 1);
+    if (!wpath) check_memory(L, &o, vehicle_stored_count(c->v.naxles) + 1);
 
-    /* the result: s, then the vehicle's channels */
-    names = lua_newuserdatauv(L, (c->nch + 1) * sizeof *names, 0);
+    /* the result: s, then the vehicle's channels, of which it stores those
+     * the others are computed from */
+    names = lua_newuserdatauv(L, (c->nch + 1) * (sizeof *names + sizeof(long)), 0);
+    src = (long *)(names + c->nch + 1);
     names[0] = "s";
-    for (size_t i = 0; i < c->nch; i++)
+    src[0] = 0;
+    for (size_t i = 0; i < c->nch; i++) {
+        long k = vehicle_channel_stored(c->v.naxles, i);
         names[i + 1] = vehicle_channel_name(&c->v, i);
+        src[i + 1] = k < 0 ? -1 : k + 1;
+    }
+    vehicle_expand_init(&c->v, &xp);
     box = new_box(L);                                /* index 6 */
-    if (!(box->r = result_new(names, c->nch + 1)))
+    if (!(box->r = result_new_derived(names, c->nch + 1,
+                                      vehicle_stored_count(c->v.naxles) + 1, src,
+                                      sim_expand, &xp, sizeof xp)))
         return luaL_error(L, FN ": out of memory");
     c->res = box->r;
     set_label(box->r, &o);

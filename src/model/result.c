@@ -28,23 +28,43 @@ static void stat_reset(result_stat_t *st)
     *st = (result_stat_t){ NAN, NAN, NAN, NAN, 0, 0, 0, NAN, NAN };
 }
 
-result_t *result_new(const char *const *names, size_t ncols)
+result_t *result_new_derived(const char *const *names, size_t ncols,
+                             size_t nstored, const long *src,
+                             result_expand_fn expand,
+                             const void *ctx, size_t ctxsize)
 {
     result_t *r;
-    if (!names || ncols == 0)
+    if (!names || ncols == 0 || nstored == 0 || nstored > ncols)
+        return NULL;
+    if (expand ? !src || src[0] != 0 : nstored != ncols)
         return NULL;
     r = calloc(1, sizeof *r);
     if (!r) return NULL;
     r->ncols = ncols;
+    r->nstored = nstored;
+    r->expand = expand;
     r->names = calloc(ncols, sizeof *r->names);
     r->cols = calloc(ncols, sizeof *r->cols);
+    r->store = calloc(nstored, sizeof *r->store);
+    r->src = calloc(ncols, sizeof *r->src);
+    r->drows = calloc(ncols, sizeof *r->drows);
     r->stats = malloc(ncols * sizeof *r->stats);
     r->last = calloc(ncols, sizeof *r->last);
-    if (!r->names || !r->cols || !r->stats || !r->last) {
+    r->srow = calloc(nstored, sizeof *r->srow);
+    r->xrow = calloc(ncols, sizeof *r->xrow);
+    if (ctxsize && (r->ctx = malloc(ctxsize)))
+        memcpy(r->ctx, ctx, ctxsize);
+    if (!r->names || !r->cols || !r->store || !r->src || !r->drows ||
+        !r->stats || !r->last || !r->srow || !r->xrow || (ctxsize && !r->ctx)) {
         result_free(r);
         return NULL;
     }
     for (size_t i = 0; i < ncols; i++) {
+        r->src[i] = expand ? src[i] : (long)i;
+        if (r->src[i] < -1 || r->src[i] >= (long)nstored) {
+            result_free(r);
+            return NULL;
+        }
         stat_reset(&r->stats[i]);
         if (!names[i] || !(r->names[i] = dup_str(names[i]))) {
             result_free(r);
@@ -54,6 +74,11 @@ result_t *result_new(const char *const *names, size_t ncols)
     return r;
 }
 
+result_t *result_new(const char *const *names, size_t ncols)
+{
+    return result_new_derived(names, ncols, ncols, NULL, NULL, NULL, 0);
+}
+
 void result_free(result_t *r)
 {
     if (!r) return;
@@ -61,11 +86,19 @@ void result_free(result_t *r)
         result_stream_abort(r);
     for (size_t i = 0; i < r->ncols; i++) {
         if (r->names) free(r->names[i]);
-        if (r->cols && !r->block) free(r->cols[i]);
+        if (r->cols && r->src && r->src[i] < 0) free(r->cols[i]);
     }
+    for (size_t k = 0; r->store && !r->block && k < r->nstored; k++)
+        free(r->store[k]);
     free(r->block);
     free(r->names);
     free(r->cols);
+    free(r->store);
+    free(r->src);
+    free(r->drows);
+    free(r->ctx);
+    free(r->srow);
+    free(r->xrow);
     free(r->stats);
     free(r->last);
     free(r->label);
@@ -92,12 +125,44 @@ long result_col_index(const result_t *r, const char *name)
     return -1;
 }
 
-const double *result_col(const result_t *r, const char *name)
+void result_row(result_t *r, size_t i, double *out)
+{
+    if (!r->expand) {
+        for (size_t j = 0; j < r->ncols; j++)
+            out[j] = r->store[j][i];
+        return;
+    }
+    for (size_t k = 0; k < r->nstored; k++)
+        r->srow[k] = r->store[k][i];
+    r->expand(r->ctx, r->srow, out);
+}
+
+const double *result_column(result_t *r, size_t j)
+{
+    double *c;
+    if (j >= r->ncols || r->stream_path)
+        return NULL;
+    if (r->src[j] >= 0) {
+        c = r->store[r->src[j]];
+        return c ? c : r->last;    /* a valid pointer for 0 rows */
+    }
+    if (r->drows[j] < r->nrows || !r->cols[j]) {
+        c = realloc(r->cols[j], (r->nrows ? r->nrows : 1) * sizeof *c);
+        if (!c) return NULL;
+        r->cols[j] = c;
+        for (size_t i = r->drows[j]; i < r->nrows; i++) {
+            result_row(r, i, r->xrow);
+            c[i] = r->xrow[j];
+        }
+        r->drows[j] = r->nrows;
+    }
+    return r->cols[j];
+}
+
+const double *result_col(result_t *r, const char *name)
 {
     long i = result_col_index(r, name);
-    if (i < 0 || r->stream_path)
-        return NULL;
-    return r->cols[i] ? r->cols[i] : r->last;  /* a valid pointer for 0 rows */
+    return i < 0 ? NULL : result_column(r, (size_t)i);
 }
 
 const char *result_streamed(const result_t *r)
@@ -132,8 +197,7 @@ const result_stat_t *result_stats(result_t *r)
         /* in memory: bring the stats up to date row by row on demand, so
          * appending stays as cheap as storing the values */
         for (; r->stat_rows < r->nrows; r->stat_rows++) {
-            for (size_t j = 0; j < r->ncols; j++)
-                r->last[j] = r->cols[j][r->stat_rows];
+            result_row(r, r->stat_rows, r->last);
             stats_add(r, r->last, r->stat_rows);
         }
     }
@@ -148,7 +212,7 @@ int result_key_order(result_t *r)
         return r->key_order;
     if (r->stream_path || r->nrows < 2)
         return 1;
-    k = r->cols[0];
+    k = r->store[0];
     for (size_t i = 1; i < r->nrows && (inc || dec); i++) {
         if (!(k[i] >= k[i - 1])) inc = 0;
         if (!(k[i] <= k[i - 1])) dec = 0;
@@ -282,7 +346,7 @@ static int finish_out(FILE *f, char *tmp, const char *path, int failed_errno)
     return err;
 }
 
-int result_write(const result_t *r, const char *path,
+int result_write(result_t *r, const char *path,
                  const char *const *names, size_t nnames,
                  char *errbuf, size_t errlen)
 {
@@ -325,8 +389,9 @@ int result_write(const result_t *r, const char *path,
     if (put_header(f, r->names, idx, n, sep))
         err = errno ? errno : EIO;
     for (size_t i = 0; !err && i < r->nrows; i++) {
+        result_row(r, i, r->xrow);
         for (size_t j = 0; j < n; j++)
-            row[j] = r->cols[idx[j]][i];
+            row[j] = r->xrow[idx[j]];
         if (put_row(f, row, n, sep))
             err = errno ? errno : EIO;
     }
@@ -350,9 +415,17 @@ int result_write(const result_t *r, const char *path,
  * run then fills its columns through a few page faults instead of one per
  * 4 kB page of every column (in a virtual machine each costs microseconds,
  * which made storing the rows half the time of a one-mile run). */
+/* Point each stored column's entry in cols at its storage. */
+static void relink(result_t *r)
+{
+    for (size_t j = 0; j < r->ncols; j++)
+        if (r->src[j] >= 0)
+            r->cols[j] = r->store[r->src[j]];
+}
+
 static int grow_block(result_t *r, size_t cap)
 {
-    size_t bytes = r->ncols * cap * sizeof(double);
+    size_t bytes = r->nstored * cap * sizeof(double);
     void *mem;
     double *b;
     if (posix_memalign(&mem, HUGE_ALIGN, bytes) != 0)
@@ -361,32 +434,34 @@ static int grow_block(result_t *r, size_t cap)
 #ifdef MADV_HUGEPAGE
     madvise(b, bytes, MADV_HUGEPAGE);    /* a hint: failure changes nothing */
 #endif
-    for (size_t j = 0; j < r->ncols; j++) {
-        double *c = b + j * cap;
-        if (r->nrows) memcpy(c, r->cols[j], r->nrows * sizeof *c);
-        if (!r->block) free(r->cols[j]);
-        r->cols[j] = c;
+    for (size_t k = 0; k < r->nstored; k++) {
+        double *c = b + k * cap;
+        if (r->nrows) memcpy(c, r->store[k], r->nrows * sizeof *c);
+        if (!r->block) free(r->store[k]);
+        r->store[k] = c;
     }
     free(r->block);
     r->block = b;
     r->cap = cap;
+    relink(r);
     return FL_OK;
 }
 
 static int grow_to(result_t *r, size_t cap)
 {
-    if (cap > (size_t)-1 / sizeof(double) / r->ncols)
+    if (cap > (size_t)-1 / sizeof(double) / r->nstored)
         return FL_ENOMEM;
-    if (r->block || r->ncols * cap * sizeof(double) >= BLOCK_MIN)
+    if (r->block || r->nstored * cap * sizeof(double) >= BLOCK_MIN)
         return grow_block(r, cap);
     /* a column that grew before a later one failed keeps its larger block;
      * r->cap only changes once all have grown */
-    for (size_t j = 0; j < r->ncols; j++) {
-        double *c = realloc(r->cols[j], cap * sizeof *c);
-        if (!c) return FL_ENOMEM;
-        r->cols[j] = c;
+    for (size_t k = 0; k < r->nstored; k++) {
+        double *c = realloc(r->store[k], cap * sizeof *c);
+        if (!c) { relink(r); return FL_ENOMEM; }
+        r->store[k] = c;
     }
     r->cap = cap;
+    relink(r);
     return FL_OK;
 }
 
@@ -408,13 +483,17 @@ int result_append(result_t *r, const double *row)
     if (r->stream) {
         if (r->stream_errno)
             return FL_EIO;
+        if (r->expand)
+            r->expand(r->ctx, row, r->xrow);
+        else
+            memcpy(r->xrow, row, r->ncols * sizeof *row);
         errno = 0;
-        if (put_row(r->stream, row, r->ncols, r->stream_tsv ? '\t' : ',')) {
+        if (put_row(r->stream, r->xrow, r->ncols, r->stream_tsv ? '\t' : ',')) {
             r->stream_errno = errno ? errno : EIO;
             return FL_EIO;
         }
-        stats_add(r, row, r->nrows);
-        memcpy(r->last, row, r->ncols * sizeof *row);
+        stats_add(r, r->xrow, r->nrows);
+        memcpy(r->last, r->xrow, r->ncols * sizeof *row);
         r->nrows++;
         r->stat_rows = r->nrows;
         return FL_OK;
@@ -423,8 +502,8 @@ int result_append(result_t *r, const double *row)
         return FL_EINVAL;    /* a closed stream takes no more rows */
     if (r->nrows == r->cap && grow(r) != FL_OK)
         return FL_ENOMEM;
-    for (size_t j = 0; j < r->ncols; j++)
-        r->cols[j][r->nrows] = row[j];
+    for (size_t k = 0; k < r->nstored; k++)
+        r->store[k][r->nrows] = row[k];
     r->nrows++;
     return FL_OK;
 }

@@ -3,7 +3,13 @@
  *
  * The first column is the key (s for a run, R for a sweep).  Per-column
  * statistics (extremes and where values reach 1, as adhesion use does) are
- * kept for both kinds, so a streamed result can still be summarised. */
+ * kept for both kinds, so a streamed result can still be summarised.
+ *
+ * A table may store fewer values per row than it shows: its producer gives
+ * an expand function that computes the whole row from the stored values
+ * (L/V from L and the wheel load, say).  A derived column is computed when
+ * it is first read as a column and kept; rows, statistics and files expand
+ * row by row.  Memory then holds only what cannot be recomputed. */
 #ifndef FLANGE_RESULT_H
 #define FLANGE_RESULT_H
 
@@ -17,10 +23,21 @@ typedef struct result_stat {
     double kfirst1, klast1;  /* key at the first and last of those */
 } result_stat_t;
 
+/* Write the ncols values of a row from its nstored stored values. */
+typedef void (*result_expand_fn)(const void *ctx, const double *stored, double *row);
+
 typedef struct result {
     size_t ncols, nrows, cap;
     char **names;        /* ncols owned strings */
-    double **cols;       /* ncols arrays of cap doubles (none when streaming) */
+    double **cols;       /* ncols: a stored column's storage, or a derived
+                          * column's cache (NULL until read; see result_column) */
+    size_t nstored;      /* values stored per row (ncols without expand) */
+    double **store;      /* nstored arrays of cap doubles (none when streaming) */
+    long *src;           /* ncols: the stored value a column is, or -1 */
+    size_t *drows;       /* ncols: rows a derived column's cache covers */
+    result_expand_fn expand;   /* NULL: the row is what is stored */
+    void *ctx;           /* owned copy of the expand function's context */
+    double *srow, *xrow; /* scratch: a stored row, an expanded row */
     void *block;         /* large tables: one allocation holding all columns */
     void *stream;        /* FILE * when streaming, else NULL */
     char *stream_path;   /* final path; rows go to stream_tmp until closed */
@@ -37,17 +54,32 @@ typedef struct result {
 } result_t;
 
 result_t *result_new(const char *const *names, size_t ncols);
+/* A table that stores nstored values a row: src[j] is the stored value
+ * column j copies, or -1 for a column expand computes (src[0] must be 0:
+ * the key is stored).  expand writes all ncols values, the stored ones
+ * equal to what is stored.  ctx (ctxsize bytes) is copied.  NULL on bad
+ * arguments or no memory. */
+result_t *result_new_derived(const char *const *names, size_t ncols,
+                             size_t nstored, const long *src,
+                             result_expand_fn expand,
+                             const void *ctx, size_t ctxsize);
 void result_free(result_t *r);
-/* FL_OK, FL_ENOMEM, or FL_EIO for a failed streamed write (stream_errno). */
+/* Append one row: its nstored stored values.  FL_OK, FL_ENOMEM, or FL_EIO
+ * for a failed streamed write (stream_errno). */
 int result_append(result_t *r, const double *row);
+/* Row i (0-based, < nrows, in memory), all ncols values, into out. */
+void result_row(result_t *r, size_t i, double *out);
+/* Column j's nrows values, computed and cached first if it is derived.
+ * NULL for a streamed result or when there is no memory for the cache. */
+const double *result_column(result_t *r, size_t j);
 /* Make room for at least n rows in all (no-op when streaming or when there
  * is room): a producer that knows its row count avoids the copies and the
  * slack of geometric growth.  FL_OK or FL_ENOMEM (nothing lost). */
 int result_reserve(result_t *r, size_t n);
 /* Column index, or -1. */
 long result_col_index(const result_t *r, const char *name);
-/* The column's storage (nrows values), or NULL (also when streamed). */
-const double *result_col(const result_t *r, const char *name);
+/* result_column by name; NULL also for an unknown name. */
+const double *result_col(result_t *r, const char *name);
 /* Copy a label (NULL clears it).  FL_OK or FL_ENOMEM. */
 int result_set_label(result_t *r, const char *label);
 
@@ -62,7 +94,7 @@ int result_key_order(result_t *r);
  * (a device or pipe such as /dev/stdout is written directly).
  * On failure nothing is left behind; errbuf gets a message.  FL_EINVAL for
  * an unknown column or a streamed result, FL_EIO, FL_ENOMEM. */
-int result_write(const result_t *r, const char *path,
+int result_write(result_t *r, const char *path,
                  const char *const *names, size_t nnames,
                  char *errbuf, size_t errlen);
 

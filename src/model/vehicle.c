@@ -139,28 +139,50 @@ const char *vehicle_channel_name(const vehicle_t *v, size_t i)
     return vehicle_channels_name(v->naxles, i);
 }
 
-static void axle_fill(const wheelset_t *ws, const struct vehicle_axle *ax,
-                      double *row)
+/* The values a run stores for an axle; the rest of its channels follow
+ * from them and the constants in vehicle_expand_t (see axle_expand). */
+#define AXLE_NST 20
+enum { S_Y, S_PSI, S_VY, S_KAPPA, S_FG, S_MG, S_VX, S_FX = S_VX + 2,
+       S_FY = S_FX + 2, S_F = S_FY + 2, S_N = S_F + 2, S_R = S_N + 2,
+       S_T = S_R + 2 };
+
+static void axle_store(const struct vehicle_axle *ax, double *s)
 {
     const ws_geom_t *g = &ax->geom;
     const ws_creep_t *c = &ax->creep;
-    double mu = creep_saturates(ws->creep) ? ws->creep->mu : NAN;
-    double vx[2] = { c->vx1, c->vx2 }, Fx[2] = { c->Fx1, c->Fx2 };
-    double Fy[2] = { c->Fy1, c->Fy2 }, F[2] = { c->F1, c->F2 };
-    double N[2] = { g->N1, g->N2 }, t[2] = { g->t1, g->t2 };
-    double r[2] = { g->r1, g->r2 }, L[2], wear = 0;
+    s[S_Y] = ax->y;
+    s[S_PSI] = ax->psi;
+    s[S_VY] = c->vy;
+    s[S_KAPPA] = ax->kappa;
+    s[S_FG] = g->Fg;
+    s[S_MG] = g->Mg;
+    s[S_VX] = c->vx1;  s[S_VX + 1] = c->vx2;
+    s[S_FX] = c->Fx1;  s[S_FX + 1] = c->Fx2;
+    s[S_FY] = c->Fy1;  s[S_FY + 1] = c->Fy2;
+    s[S_F] = c->F1;    s[S_F + 1] = c->F2;
+    s[S_N] = g->N1;    s[S_N + 1] = g->N2;
+    s[S_R] = g->r1;    s[S_R + 1] = g->r2;
+    s[S_T] = g->t1;    s[S_T + 1] = g->t2;   /* contact slopes tan(phi) */
+}
+
+/* An axle's 29 channels from its 20 stored values. */
+static void axle_expand(double W, double mu, const double *s, double *row)
+{
+    const double *vx = s + S_VX, *Fx = s + S_FX, *Fy = s + S_FY, *F = s + S_F;
+    const double *N = s + S_N, *t = s + S_T, *r = s + S_R;
+    double L[2], wear = 0;
 
     /* the wheel's lateral force on its rail, positive toward its field side */
-    L[0] = ws->W * g->t1 + c->Fy1;
-    L[1] = ws->W * g->t2 - c->Fy2;
+    L[0] = W * t[0] + Fy[0];
+    L[1] = W * t[1] - Fy[1];
     for (int j = 0; j < 2; j++)
-        wear += fabs(Fx[j] * vx[j]) + fabs(Fy[j] * c->vy);
-    *row++ = ax->y;
-    *row++ = ax->psi;
-    *row++ = c->vy;
-    *row++ = ax->kappa;
-    *row++ = g->Fg;
-    *row++ = g->Mg;
+        wear += fabs(Fx[j] * vx[j]) + fabs(Fy[j] * s[S_VY]);
+    *row++ = s[S_Y];
+    *row++ = s[S_PSI];
+    *row++ = s[S_VY];
+    *row++ = s[S_KAPPA];
+    *row++ = s[S_FG];
+    *row++ = s[S_MG];
     *row++ = wear;
     for (int j = 0; j < 2; j++) row[0 + j] = vx[j];
     for (int j = 0; j < 2; j++) row[2 + j] = Fx[j];
@@ -169,20 +191,74 @@ static void axle_fill(const wheelset_t *ws, const struct vehicle_axle *ax,
     for (int j = 0; j < 2; j++) row[8 + j] = N[j];
     for (int j = 0; j < 2; j++) row[10 + j] = F[j] / (mu * N[j]);
     for (int j = 0; j < 2; j++) row[12 + j] = L[j];
-    for (int j = 0; j < 2; j++) row[14 + j] = L[j] / ws->W;
+    for (int j = 0; j < 2; j++) row[14 + j] = L[j] / W;
     for (int j = 0; j < 2; j++) row[16 + j] = (t[j] - mu) / (1 + mu * t[j]);
     for (int j = 0; j < 2; j++) row[18 + j] = atan(t[j]);
     for (int j = 0; j < 2; j++) row[20 + j] = r[j];
 }
 
+/* Where each of an axle's 29 channels is stored, or -1 (derived). */
+static const signed char axle_src[AXLE_NCH] = {
+    S_Y, S_PSI, S_VY, S_KAPPA, S_FG, S_MG, -1,
+    S_VX, S_VX + 1, S_FX, S_FX + 1, S_FY, S_FY + 1, S_F, S_F + 1,
+    S_N, S_N + 1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, S_R, S_R + 1
+};
+
+size_t vehicle_stored_count(int naxles)
+{
+    return naxles == 1 ? AXLE_NST : 3 + 2 * AXLE_NST;
+}
+
+long vehicle_channel_stored(int naxles, size_t i)
+{
+    size_t head = naxles == 1 ? 0 : 3;
+    if (i >= vehicle_channels_count(naxles)) return -1;
+    if (i < head) return (long)i;
+    i -= head;
+    return axle_src[i % AXLE_NCH] < 0 ? -1
+         : (long)(head + (i / AXLE_NCH) * AXLE_NST) + axle_src[i % AXLE_NCH];
+}
+
+void vehicle_expand_init(const vehicle_t *v, vehicle_expand_t *x)
+{
+    x->naxles = v->naxles;
+    for (int i = 0; i < 2; i++) {
+        const wheelset_t *ws = v->ws[i < v->naxles ? i : 0];
+        x->W[i] = ws->W;
+        x->mu[i] = creep_saturates(ws->creep) ? ws->creep->mu : NAN;
+    }
+}
+
+void vehicle_stored_fill(const vehicle_t *v, const vehicle_state_t *st,
+                         double *stored)
+{
+    if (v->naxles == 2) {
+        *stored++ = st->y3;
+        *stored++ = st->psi3;
+        *stored++ = st->P;
+    }
+    for (int i = 0; i < v->naxles; i++, stored += AXLE_NST)
+        axle_store(&st->ax[i], stored);
+}
+
+void vehicle_channels_expand(const vehicle_expand_t *x, const double *stored,
+                             double *row)
+{
+    if (x->naxles == 2) {
+        *row++ = *stored++;
+        *row++ = *stored++;
+        *row++ = *stored++;
+    }
+    for (int i = 0; i < x->naxles; i++, stored += AXLE_NST, row += AXLE_NCH)
+        axle_expand(x->W[i], x->mu[i], stored, row);
+}
+
 void vehicle_channels_fill(const vehicle_t *v, const vehicle_state_t *st,
                            double *row)
 {
-    if (v->naxles == 2) {
-        *row++ = st->y3;
-        *row++ = st->psi3;
-        *row++ = st->P;
-    }
-    for (int i = 0; i < v->naxles; i++, row += AXLE_NCH)
-        axle_fill(v->ws[i], &st->ax[i], row);
+    double stored[3 + 2 * AXLE_NST];
+    vehicle_expand_t x;
+    vehicle_expand_init(v, &x);
+    vehicle_stored_fill(v, st, stored);
+    vehicle_channels_expand(&x, stored, row);
 }

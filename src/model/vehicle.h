@@ -66,4 +66,24 @@ const char *vehicle_channel_name(const vehicle_t *v, size_t i);
 void vehicle_channels_fill(const vehicle_t *v, const vehicle_state_t *st,
                            double *row);
 
+/* The same channels in two halves, for a run that keeps many rows: the
+ * vehicle_stored_count values that cannot be recomputed (states, forces,
+ * loads, radii and contact slopes), stored a row at a time, and the
+ * expansion of such a row to all the channels, which needs only each
+ * wheelset's load and friction.  Expanding gives exactly what
+ * vehicle_channels_fill writes. */
+typedef struct vehicle_expand {
+    int naxles;
+    double W[2], mu[2];          /* mu is NAN for a law without saturation */
+} vehicle_expand_t;
+
+size_t vehicle_stored_count(int naxles);
+/* The stored value channel i copies, or -1 for one that is computed. */
+long vehicle_channel_stored(int naxles, size_t i);
+void vehicle_expand_init(const vehicle_t *v, vehicle_expand_t *x);
+void vehicle_stored_fill(const vehicle_t *v, const vehicle_state_t *st,
+                         double *stored);
+void vehicle_channels_expand(const vehicle_expand_t *x, const double *stored,
+                             double *row);
+
 #endif

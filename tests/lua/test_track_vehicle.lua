@@ -107,4 +107,41 @@ T.test("simulate runs from the start to the end of the track by default", functi
   T.near(res.s[#res], trk:length(), 1e-9, "last row at the end")
 end)
 
+-- A run stores what cannot be recomputed and computes the rest (L/V,
+-- adhesion, Nadal, contact angle, wear) from it.  Every channel of a
+-- flanging run must then be what the vehicle gives at that row's state:
+-- Truck:evaluate solves the creepages afresh, so they agree to the Newton
+-- tolerance (1e-9 relative, 1e-9 absolute); columns, rows and res:at agree
+-- exactly; the computed channels obey their definitions.
+T.test("computed channels: each row is the vehicle at that state", function()
+  local trk = entry(R)
+  local res = flange.simulate(truck, trk, { every = 250 })
+  local names = truck:channels()
+  local flanging = 0
+  for i = 1, #res, 3 do
+    local row = res:row(i)
+    local ev = truck:evaluate(trk, row.s, { y1 = row.y1, psi1 = row.psi1, y2 = row.y2, psi2 = row.psi2 })
+    for _, c in ipairs(names) do
+      local a, b = row[c], ev[c]
+      T.truthy(math.abs(a - b) <= 1e-9 + 1e-9 * math.abs(b), string.format("%s at s = %g: %.17g vs %.17g", c, row.s, a, b))
+      T.eq(res[c][i], a, c .. " column = row")
+    end
+    T.eq(res:at(row.s).LV11, row.LV11, "at(s) on a row")
+    for ax = 1, 2 do
+      for w = 1, 2 do
+        local k = ax .. w
+        T.eq(row["LV" .. k], row["L" .. k] / 20000, "LV = L/W")
+        T.eq(row["adh" .. k], row["F" .. k] / (0.3 * row["N" .. k]), "adh = F/(mu N)")
+        local t = math.tan(row["phi" .. k])
+        T.rnear(row["nadal" .. k], (t - 0.3) / (1 + 0.3 * t), 1e-12, "Nadal from phi")
+      end
+      local wear = math.abs(row["Fx" .. ax .. 1] * row["vx" .. ax .. 1]) + math.abs(row["Fy" .. ax .. 1] * row["vy" .. ax])
+                 + math.abs(row["Fx" .. ax .. 2] * row["vx" .. ax .. 2]) + math.abs(row["Fy" .. ax .. 2] * row["vy" .. ax])
+      T.rnear(row["wear" .. ax], wear, 1e-14, "wear = sum |Fx vx| + |Fy vy|")
+    end
+    if row.phi11 > 0.5 then flanging = flanging + 1 end
+  end
+  T.truthy(flanging > 3, "the leading outer wheel flanges on some of the rows checked")
+end)
+
 T.done()

@@ -16,7 +16,9 @@ Output. One row per output point: s = from, from + every, from + 2 every, ... ex
 
 Columns of a run (per axle i = 1, 2 and wheel j = 1, 2, wheel 1 on the +y side): yi and psii (displacement and yaw, the angle of attack), vyi (lateral creepage), kappai (track curvature at the axle), Fgi and Mgi (gravitational force and yaw couple), weari (energy dissipated per unit distance), vxij (longitudinal creepages), Fxij and Fyij (creep-force components of the wheel on the rail), Fij (their resultant), Nij (normal force), adhij (adhesion use F/(mu N), 1 when sliding; NaN for a law without friction), Lij (lateral force of the wheel on its rail, positive outward), LVij (L/V), nadalij (Nadal's limit for the wheel's contact angle), phiij (contact angle) and rij (rolling radius). A truck adds y3 and psi3 (the frame) and P (the frame force).
 
-#res is the number of rows. res.y1 is a column as a Lua array (built once and kept, so repeated access is cheap; treat it as read-only). Indexing a name that is not a column is an error.]] },
+#res is the number of rows. res.y1 is a column as a Lua array (built once and kept, so repeated access is cheap; treat it as read-only). Indexing a name that is not a column is an error.
+
+A run keeps in memory only what cannot be recomputed: 44 values a row for a truck, 20 for a free wheelset (the states, creepages, forces, loads, radii and contact slopes). weari, adhij, Lij, LVij, nadalij and phiij are computed from them, with the same arithmetic as during the run, when a row, a file or the extremes are asked for, and as a whole column the first time that column is read. A one-mile run with a row per inch thus takes about 22 MB rather than 31 MB.]] },
 
   { name = "flange.simulate", topic = "simulate",
     usage = "flange.simulate(vehicle, track [, {method =, step =, every =, from =, to =, init =, rtol =, atol =, hmin =, psi_max =, write =}])",
