@@ -56,7 +56,13 @@ $(BUILD)/obj/embedded.o: $(BUILD)/embedded.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
 
-$(BUILD)/embedded.c: $(BUILD)/bin2c $(LUA_FILES)
+# The list of embedded files, rewritten only when it changes: removing or
+# renaming a Lua file then rebuilds embedded.c as adding or editing one does.
+LUA_LIST := $(BUILD)/lua-files.list
+$(shell mkdir -p $(BUILD) && printf '%s\n' $(LUA_FILES) | cmp -s - $(LUA_LIST) || \
+        printf '%s\n' $(LUA_FILES) > $(LUA_LIST))
+
+$(BUILD)/embedded.c: $(BUILD)/bin2c $(LUA_FILES) $(LUA_LIST)
 	$(BUILD)/bin2c $@ $(LUA_FILES)
 
 $(BUILD)/bin2c: src/tools/bin2c.c
