@@ -124,12 +124,21 @@ static int push_column(lua_State *L, int self, result_t *r, long j)
         return 1;
     }
     lua_pop(L, 1);
-    if (!(c = result_column(r, (size_t)j)))
-        return luaL_error(L, "flange.Result: out of memory for column '%s'", r->names[j]);
     lua_createtable(L, r->nrows > INT_MAX ? INT_MAX : (int)r->nrows, 0);
-    for (size_t i = 0; i < r->nrows; i++) {
-        lua_pushnumber(L, c[i]);
-        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    if (r->src[j] >= 0) {
+        c = result_column(r, (size_t)j);
+        for (size_t i = 0; i < r->nrows; i++) {
+            lua_pushnumber(L, c[i]);
+            lua_rawseti(L, -2, (lua_Integer)i + 1);
+        }
+    } else {
+        /* a computed column goes straight into the Lua array, which is
+         * the cache: no second copy in C */
+        for (size_t i = 0; i < r->nrows; i++) {
+            result_row(r, i, r->xrow);
+            lua_pushnumber(L, r->xrow[j]);
+            lua_rawseti(L, -2, (lua_Integer)i + 1);
+        }
     }
     lua_pushvalue(L, -1);
     lua_setfield(L, -3, r->names[j]);
