@@ -135,7 +135,7 @@ static void append_and_grow(void **state)
     assert_int_equal(r->cap, 2000);
     assert_int_equal(result_reserve(r, 10), FL_OK);
     assert_int_equal(r->cap, 2000);
-    assert_true(r->cols[0][1000] == 1000 && r->cols[0][999] == 999);
+    assert_true(r->store[0][1000] == 1000 && r->store[0][999] == 999);
     result_free(r);
     /* a large table (64 columns x 20000 rows, 10 MB) lives in one block;
      * growing past the reservation moves every column intact */
@@ -157,7 +157,7 @@ static void append_and_grow(void **state)
         assert_int_equal(r->cap, 40000);
         for (int i = 0; i < 25000; i += 997)
             for (int j = 0; j < 64; j += 7)
-                assert_true(r->cols[j][i] == i + j / 100.0);
+                assert_true(r->store[j][i] == i + j / 100.0);
         assert_true(result_col(r, "c63")[24999] == 24999 + 0.63);
         result_free(r);
     }
@@ -392,7 +392,7 @@ static void streaming(void **state)
     (void)state;
     assert_int_equal(result_stream_open(str, in_dir("s.csv"), err, sizeof err), FL_OK);
     for (size_t i = 0; i < mem->nrows; i++) {
-        double row[3] = { mem->cols[0][i], mem->cols[1][i], mem->cols[2][i] };
+        double row[3] = { mem->store[0][i], mem->store[1][i], mem->store[2][i] };
         assert_int_equal(result_append(str, row), FL_OK);
     }
     assert_int_equal(entries(), 1);

@@ -44,9 +44,9 @@ result_t *result_new_derived(const char *const *names, size_t ncols,
     r->nstored = nstored;
     r->expand = expand;
     r->names = calloc(ncols, sizeof *r->names);
-    r->cols = calloc(ncols, sizeof *r->cols);
     r->store = calloc(nstored, sizeof *r->store);
     r->src = calloc(ncols, sizeof *r->src);
+    r->cache = calloc(ncols, sizeof *r->cache);
     r->drows = calloc(ncols, sizeof *r->drows);
     r->stats = malloc(ncols * sizeof *r->stats);
     r->last = calloc(ncols, sizeof *r->last);
@@ -54,7 +54,7 @@ result_t *result_new_derived(const char *const *names, size_t ncols,
     r->xrow = calloc(ncols, sizeof *r->xrow);
     if (ctxsize && (r->ctx = malloc(ctxsize)))
         memcpy(r->ctx, ctx, ctxsize);
-    if (!r->names || !r->cols || !r->store || !r->src || !r->drows ||
+    if (!r->names || !r->store || !r->src || !r->cache || !r->drows ||
         !r->stats || !r->last || !r->srow || !r->xrow || (ctxsize && !r->ctx)) {
         result_free(r);
         return NULL;
@@ -86,13 +86,13 @@ void result_free(result_t *r)
         result_stream_abort(r);
     for (size_t i = 0; i < r->ncols; i++) {
         if (r->names) free(r->names[i]);
-        if (r->cols && r->src && r->src[i] < 0) free(r->cols[i]);
+        if (r->cache) free(r->cache[i]);
     }
     for (size_t k = 0; r->store && !r->block && k < r->nstored; k++)
         free(r->store[k]);
     free(r->block);
     free(r->names);
-    free(r->cols);
+    free(r->cache);
     free(r->store);
     free(r->src);
     free(r->drows);
@@ -146,17 +146,17 @@ const double *result_column(result_t *r, size_t j)
         c = r->store[r->src[j]];
         return c ? c : r->last;    /* a valid pointer for 0 rows */
     }
-    if (r->drows[j] < r->nrows || !r->cols[j]) {
-        c = realloc(r->cols[j], (r->nrows ? r->nrows : 1) * sizeof *c);
+    if (r->drows[j] < r->nrows || !r->cache[j]) {
+        c = realloc(r->cache[j], (r->nrows ? r->nrows : 1) * sizeof *c);
         if (!c) return NULL;
-        r->cols[j] = c;
+        r->cache[j] = c;
         for (size_t i = r->drows[j]; i < r->nrows; i++) {
             result_row(r, i, r->xrow);
             c[i] = r->xrow[j];
         }
         r->drows[j] = r->nrows;
     }
-    return r->cols[j];
+    return r->cache[j];
 }
 
 const double *result_col(result_t *r, const char *name)
@@ -415,14 +415,6 @@ int result_write(result_t *r, const char *path,
  * run then fills its columns through a few page faults instead of one per
  * 4 kB page of every column (in a virtual machine each costs microseconds,
  * which made storing the rows half the time of a one-mile run). */
-/* Point each stored column's entry in cols at its storage. */
-static void relink(result_t *r)
-{
-    for (size_t j = 0; j < r->ncols; j++)
-        if (r->src[j] >= 0)
-            r->cols[j] = r->store[r->src[j]];
-}
-
 static int grow_block(result_t *r, size_t cap)
 {
     size_t bytes = r->nstored * cap * sizeof(double);
@@ -443,7 +435,6 @@ static int grow_block(result_t *r, size_t cap)
     free(r->block);
     r->block = b;
     r->cap = cap;
-    relink(r);
     return FL_OK;
 }
 
@@ -457,11 +448,10 @@ static int grow_to(result_t *r, size_t cap)
      * r->cap only changes once all have grown */
     for (size_t k = 0; k < r->nstored; k++) {
         double *c = realloc(r->store[k], cap * sizeof *c);
-        if (!c) { relink(r); return FL_ENOMEM; }
+        if (!c) return FL_ENOMEM;
         r->store[k] = c;
     }
     r->cap = cap;
-    relink(r);
     return FL_OK;
 }
 

@@ -29,12 +29,12 @@ typedef void (*result_expand_fn)(const void *ctx, const double *stored, double *
 typedef struct result {
     size_t ncols, nrows, cap;
     char **names;        /* ncols owned strings */
-    double **cols;       /* ncols: a stored column's storage, or a derived
-                          * column's cache (NULL until read; see result_column) */
     size_t nstored;      /* values stored per row (ncols without expand) */
     double **store;      /* nstored arrays of cap doubles (none when streaming) */
     long *src;           /* ncols: the stored value a column is, or -1 */
-    size_t *drows;       /* ncols: rows a derived column's cache covers */
+    double **cache;      /* ncols: a derived column's values once read as a
+                          * column (see result_column); NULL otherwise */
+    size_t *drows;       /* ncols: rows that cache covers */
     result_expand_fn expand;   /* NULL: the row is what is stored */
     void *ctx;           /* owned copy of the expand function's context */
     double *srow, *xrow; /* scratch: a stored row, an expanded row */
