@@ -3,9 +3,8 @@
 # session at the prompt under valgrind memcheck.  Any memory error or a
 # definite leak fails (still-reachable blocks of readline, GSL and the C
 # library at exit are not leaks).  Ends with "N passed, N failed".
-: "${FLANGE:=build/flange}"
+. "$(dirname "$0")/sh/lib.sh"
 case $FLANGE in /*) ;; *) FLANGE=$(pwd)/$FLANGE ;; esac
-pass=0 fail=0
 if ! command -v valgrind >/dev/null 2>&1; then
     echo "valgrind is not installed (apt-get install valgrind)"; echo "0 passed, 1 failed"; exit 1
 fi
@@ -64,5 +63,4 @@ fi
 
 rm -rf "$tmp"
 echo "valgrind: $pass passed, $fail failed"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

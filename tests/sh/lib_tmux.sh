@@ -1,11 +1,16 @@
 # Helpers for tests that drive the real prompt in a pseudo-terminal (tmux),
-# sourced by tests/sh/test_*.sh.  The caller sets FLANGE and tmp (a
-# private directory) and counts with pass/fail; the helpers poll with a
+# sourced after tests/sh/lib.sh by a caller that has made its private
+# directory $tmp.  Without tmux the test is one failure; with it, the tmux
+# server is stopped and $tmp removed at exit.  The helpers poll with a
 # timeout instead of sleeping a fixed time.
+if ! command -v tmux >/dev/null 2>&1; then
+    rm -rf "$tmp"
+    echo "tmux is not installed (apt-get install tmux)"; echo "0 passed, 1 failed"; exit 1
+fi
 sock=$tmp/tmux.sock
 tm() { tmux -S "$sock" -f /dev/null "$@"; }
+trap 'tm kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
 
-ok() { pass=$((pass + 1)); }
 bad() {
     fail=$((fail + 1)); echo "not ok: $*"
     tm capture-pane -p -t t 2>/dev/null | sed '/^$/d; s/^/  | /' | tail -15

@@ -5,18 +5,11 @@
 # is killed or one that cannot list its sections; BENCH_RUNS and BENCH_ONLY
 # reach the programs.  The real benchmarks are too slow for make check.
 root=$(pwd)
-pass=0 fail=0
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/flange-bench-XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 unset BENCH_RUNS BENCH_ONLY
 
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "not ok: $*"; }
-check() { # description, then a command that must succeed
-    d=$1; shift
-    if "$@"; then ok; else no "$d"; fi
-}
-has() { grep -F -e "$2" "$1" >/dev/null; }
 tab=$(printf '\t')
 
 # A stand-in: sections good (two rows, the second n/a), bad (exit 3 with a
@@ -67,5 +60,4 @@ BENCH_RUNS=2 BENCH_ONLY="speed of" sh "$root/bench/run.sh" "$tmp/fake" >"$tmp/ou
 check "BENCH_RUNS and BENCH_ONLY (with a space) reach the program" \
     has "$tmp/out" "args: --runs 2 --only speed of --section good"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -1,13 +1,13 @@
 #!/bin/sh
 # The flange command from outside: options, arg, environment, exit status,
 # error format, standard input, pipes.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 out=$tmp/out err=$tmp/err
 
-# check NAME EXPECTED ACTUAL
+# check NAME EXPECTED ACTUAL (this file's own check, which compares values
+# where lib.sh's runs a command)
 check() {
     if [ "$2" = "$3" ]; then pass=$((pass + 1)); else
         fail=$((fail + 1)); printf 'not ok: %s\n  expected: %s\n  got:      %s\n' "$1" "$2" "$3"
@@ -121,5 +121,4 @@ wait $pid
 check "SIGINT status" 1 $?
 grep -q "interrupted!" "$err"; check "SIGINT message" 0 $?
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -2,14 +2,11 @@
 # examples/curve-entry.lua runs as the README says: text plots by default,
 # three PNG files with FLANGE_TERMINAL=png (the -t png default), and a
 # report of the largest angle of attack, L/V and adhesion use.
-: "${FLANGE:=build/flange}"
+. "$(dirname "$0")/lib.sh"
 FLANGE=$(cd "$(dirname "$FLANGE")" && pwd)/$(basename "$FLANGE")
 ex=$(pwd)/examples/curve-entry.lua
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "not ok: $*"; }
 
 have_gnuplot=0
 command -v "${GNUPLOT:-gnuplot}" >/dev/null 2>&1 && have_gnuplot=1
@@ -34,5 +31,4 @@ if [ "$have_gnuplot" = 1 ]; then
         else no "curve-entry-$f.png"; fi
     done
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -6,20 +6,13 @@
 # warnings).  One script also as a text plot (the default terminal) and
 # with -t none (no file), and run from another directory (it finds
 # examples/report.lua next to itself).  Run from the source tree.
-: "${FLANGE:=build/flange}"
+. "$(dirname "$0")/lib.sh"
 case $FLANGE in /*) ;; *) FLANGE=$(pwd)/$FLANGE ;; esac
 top=$(pwd)
-pass=0 fail=0
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/flange-examples-XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 unset FLANGE_TERMINAL COLUMNS LINES
 
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "not ok: $*"; }
-check() { # description, then a command that must succeed
-    d=$1; shift
-    if "$@"; then ok; else no "$d"; fi
-}
 is_png() { [ "$(head -c 8 "$1" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 
 scripts=$(ls examples/fig[0-9][0-9]-*.lua 2>/dev/null)
@@ -67,5 +60,4 @@ check "-t none prints the numbers" grep -q "y = 0.3 in at R = 2500 ft" "$tmp/non
 check "-t none writes no file" [ -z "$(ls "$tmp/none")" ]
 check "-t none says it wrote nothing" [ "$(grep -c '^wrote' "$tmp/none.txt")" -eq 0 ]
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

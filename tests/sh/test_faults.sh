@@ -6,14 +6,9 @@
 # and the session ends with no leak.
 # Under `make check-sanitize` FLANGE is the ASan build, whose reports
 # (leaks included) go to files that must not appear.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
-if ! command -v tmux >/dev/null 2>&1; then
-    echo "tmux is not installed (apt-get install tmux)"; echo "0 passed, 1 failed"; exit 1
-fi
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d) || exit 1
 . "$(dirname "$0")/lib_tmux.sh"
-trap 'tm kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
 
 # ---- a closed pipe: quiet, and the status of a program killed by SIGPIPE
 for chunk in 'for i = 1, 1e5 do print(i) end' \
@@ -99,5 +94,4 @@ if ls "$tmp"/asan.* >/dev/null 2>&1; then
     bad "AddressSanitizer reported:"; sed 's/^/  | /' "$tmp"/asan.* | head -30
 else ok; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -8,8 +8,7 @@
 #      (in memory they would take 1e5 * 31 * 8 B = 25 MB)
 # b and c must stay within 2 MB of a.  FLANGE_LONG=1 also runs the
 # issue's 10 million steps (every = 1000) and prints time and VmHWM.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cat >"$tmp/run.lua" <<'EOF'
@@ -50,5 +49,4 @@ if [ -n "$FLANGE_LONG" ]; then
         echo "10 million steps, $veh, every row streamed: $2 rows, $3 s, VmHWM $1 kB"
     done
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

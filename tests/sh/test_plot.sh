@@ -3,21 +3,12 @@
 # standard output sized from COLUMNS/LINES, the errors for a missing or a
 # failing gnuplot (naming GNUPLOT and gnuplot-nox, quoting its message),
 # the kept script redrawing the plot, no half-written pictures.
-: "${FLANGE:=build/flange}"
+. "$(dirname "$0")/lib.sh"
 case $FLANGE in /*) ;; *) FLANGE=$(pwd)/$FLANGE ;; esac
-pass=0 fail=0
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/flange-plot-XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
 unset FLANGE_TERMINAL GNUPLOT COLUMNS LINES
-
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "not ok: $*"; }
-check() { # description, then a command that must succeed
-    d=$1; shift
-    if "$@"; then ok; else no "$d"; fi
-}
-has() { grep -F -e "$2" "$1" >/dev/null; }
 
 sq='local xs, ys = {}, {} for i = 1, 11 do xs[i] = i - 1; ys[i] = (i - 1)^2 end'
 
@@ -111,5 +102,4 @@ check "relative output under the outdir" [ "$(sed -n 1p out.txt)" = "a dir/sub/p
 check "the svg in the outdir" has "a dir/sub/p.svg" "<svg"
 check "absolute output as given" [ "$(sed -n 2p out.txt)" = "$tmp/abs.svg" -a -s abs.svg ]
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

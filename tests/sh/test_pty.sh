@@ -2,14 +2,9 @@
 # The real prompt in a pseudo-terminal (tmux): a two-line function, its
 # value, Tab completion, Ctrl-C in a busy loop and at the prompt, Ctrl-D,
 # and the history file across runs.  Polls with a timeout, no fixed sleeps.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
-if ! command -v tmux >/dev/null 2>&1; then
-    echo "tmux is not installed (apt-get install tmux)"; echo "0 passed, 1 failed"; exit 1
-fi
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d) || exit 1
 . "$(dirname "$0")/lib_tmux.sh"
-trap 'tm kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
 
 version=$("$FLANGE" -e 'io.write(flange.version)')
 hist=$tmp/state/hist
@@ -101,5 +96,4 @@ n=$(screen | grep -c "flange: history:")
 keys C-d
 wait_exit "unwritable history run ends"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

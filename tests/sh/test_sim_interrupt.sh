@@ -2,12 +2,10 @@
 # Ctrl-C (a real SIGINT) stops a long flange.simulate within a fraction of
 # a second, with an error that says at which s, and the interpreter goes
 # on: in the C loop (built-in profile and law) and inside a Lua callback.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
+. "$(dirname "$0")/lib.sh"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 
-ok() { pass=$((pass + 1)); }
 notok() { fail=$((fail + 1)); printf 'not ok: %s\n' "$1"; sed 's/^/  /' "$tmp/out" | head -5; }
 
 cat >"$tmp/c.lua" <<'EOF'
@@ -55,5 +53,4 @@ for script in c lua; do
     # the next run works (11 rows): the interrupt was cleared
     if [ "$(tail -1 "$tmp/out")" = 11 ]; then ok; else notok "$script: the next run"; fi
 done
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

@@ -5,10 +5,7 @@
 # with the steady states on either side of it (just above: rolling; 10 %
 # below: sliding or no steady state), and a bad argument is exit 1 with a
 # message naming the argument.
-: "${FLANGE:=build/flange}"
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "not ok: $*"; }
+. "$(dirname "$0")/lib.sh"
 out=$("$FLANGE" examples/study-radius.lua 3000 2000 1500 1000 2>&1)
 if [ $? -eq 0 ]; then ok; else no "default run exits 0: $out"; fi
 rows=$(echo "$out" | awk 'NR > 1 && $1 ~ /^[0-9]+$/ && NF >= 5')
@@ -29,5 +26,4 @@ err=$("$FLANGE" examples/study-radius.lua 1000 x 2>&1)
 rc=$?
 [ $rc -eq 1 ] && ok || no "bad radius exits 1 (got $rc)"
 case $err in *"radius 2 must be a number of feet, got x"*) ok ;; *) no "bad radius message: $err" ;; esac
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
